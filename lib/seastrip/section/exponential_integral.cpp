@@ -1,0 +1,85 @@
+#include "seastrip/section/exponential_integral.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace seastrip {
+namespace {
+
+using cd = std::complex<double>;
+constexpr double euler_gamma = 0.577215664901532860606512090082402431;
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+// Power series (A&S 5.1.11): E1(z) = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!).
+// The terms peak near n ~ |z| at about e^{|z|}/|z|, so the rounding error of the
+// sum is ~eps e^{|z|}, while |E1(z)| ~ e^{-Re z}/|z|: the relative error grows like
+// eps e^{|z| + Re z}. Harmless in the left half plane (no cancellation at all on the
+// negative real axis, where all terms add up), ruinous for large Re z > 0.
+cd e1_series(cd z) {
+  cd term = 1.0;
+  cd sum = 0.0;
+  const cd minus_z = -z;
+  for (int n = 1; n < 1000; ++n) {
+    term *= minus_z / static_cast<double>(n);
+    const cd c = term / static_cast<double>(n);
+    sum += c;
+    if (std::abs(c) <= 0.25 * eps * std::abs(sum)) break;
+  }
+  return -euler_gamma - std::log(z) - sum;
+}
+
+// Continued fraction (A&S 5.1.22, even contraction) for e^z E1(z):
+//   e^z E1(z) = 1/(z+1 - 1^2/(z+3 - 2^2/(z+5 - ...))),
+// evaluated by the modified Lentz algorithm (Numerical Recipes 3rd ed. 5.2, 6.3).
+// It converges for |arg z| < pi, fast for large |z| away from the negative real
+// axis and ever more slowly towards it (the approximants then oscillate), and not at
+// all on the cut itself.
+cd scaled_e1_continued_fraction(cd z) {
+  constexpr double tiny = 1e-300;
+  cd b = z + 1.0;
+  cd c = 1.0 / tiny;
+  cd d = 1.0 / b;
+  cd h = d;
+  for (int i = 1; i < 5000; ++i) {
+    const double an = -static_cast<double>(i) * static_cast<double>(i);
+    b += 2.0;
+    d = an * d + b;
+    if (std::abs(d) < tiny) d = tiny;
+    d = 1.0 / d;
+    c = b + an / c;
+    if (std::abs(c) < tiny) c = tiny;
+    const cd delta = c * d;
+    h *= delta;
+    if (std::abs(delta - 1.0) <= eps) break;
+  }
+  return h;
+}
+
+// Switch between the two. The series where its cancellation loss e^{|z| + Re z}
+// stays below e^{4.5} ~ 90 (relative error < 2e-14): that is |z| <= 2.25 on the
+// positive real axis, |z| <= 4.5 on the imaginary axis, and a parabola-shaped
+// neighbourhood of the negative real axis, |Im z|^2 <= 9 |Re z| + 20 roughly,
+// exactly where the fraction is slow (and useless on the cut). The fraction
+// everywhere else, where it needs at most a few hundred steps (worst just outside
+// that parabola at large |z|; see the test's iteration check).
+bool use_series(cd z) {
+  const double r = std::abs(z);
+  if (r + z.real() <= 4.5) return true;   // includes all of |z| <= 2.25
+  return false;
+}
+
+}  // namespace
+
+cd exponential_integral_e1(cd z) {
+  if (z == cd(0.0, 0.0)) return {std::numeric_limits<double>::infinity(), 0.0};
+  if (use_series(z)) return e1_series(z);
+  return scaled_e1_continued_fraction(z) * std::exp(-z);
+}
+
+cd scaled_exponential_integral_e1(cd z) {
+  if (z == cd(0.0, 0.0)) return {std::numeric_limits<double>::infinity(), 0.0};
+  if (use_series(z)) return std::exp(z) * e1_series(z);
+  return scaled_e1_continued_fraction(z);
+}
+
+}  // namespace seastrip

@@ -1,0 +1,25 @@
+#pragma once
+// Complex exponential integral E1(z) = int_z^inf e^{-t}/t dt (Abramowitz & Stegun
+// 5.1.1), principal branch: cut along the negative real axis, |arg z| < pi.
+//
+// Why it is hand-written: Boost.Math has expint(n, x) and expint(x) (= Ei) for real
+// arguments only; the free-surface Green function (green_function.hpp) needs E1 at
+// z = K((z_p + z_q) + i (y_p - y_q)), i.e. in the left half plane, right up to the
+// negative real axis, and inside the hot loop of the close-fit solver.
+
+#include <complex>
+
+namespace seastrip {
+
+// E1(z) to near double precision (relative error below ~5e-14 over the tested
+// region |z| <= 60, see tests/section/test_exponential_integral.cpp).
+// On the negative real axis (Im z == +0.0) the value is the limit from above,
+// E1(-x + i0) = -Ei(x) - i pi; with Im z == -0.0 the limit from below,
+// -Ei(x) + i pi (the sign of zero decides, as std::log does). z = 0 gives +inf.
+std::complex<double> exponential_integral_e1(std::complex<double> z);
+
+// e^z E1(z), the combination the Green function uses; finite and slowly varying
+// for large |z| where e^z and E1(z) separately over/underflow.
+std::complex<double> scaled_exponential_integral_e1(std::complex<double> z);
+
+}  // namespace seastrip
