@@ -1,0 +1,38 @@
+#pragma once
+// Subcommands of the `seastrip` CLI. Each lives in cmd_<name>.cpp and only
+// parses options, calls the library and formats what it returns; physics stays
+// in lib/. Output goes through emit(), so every subcommand honours
+// `--format text|json|csv` and `-o FILE` the same way (DESIGN.md "CLI").
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace seastrip::cli {
+
+enum class Format { text, json, csv };
+
+struct OutputOptions {
+  Format format = Format::text;
+  std::string path;  // empty: stdout
+};
+
+// Adds --format and -o/--output to a subcommand. `csv` is offered only where
+// the subcommand has a table to give.
+void add_output_options(CLI::App& command, OutputOptions& options, bool offer_csv = false);
+
+// Writes the text, JSON or CSV form of a result to stdout or, atomically, to the
+// file (io::write_file_atomically). Only the form chosen is produced by the caller.
+void emit(const OutputOptions& options, const std::string& content);
+std::string to_text(const nlohmann::json& json);  // pretty JSON, 2-space indent, trailing newline
+
+// Warnings from the library go to stderr, one line each, prefixed "warning: ".
+void warn(const std::vector<std::string>& warnings);
+
+void add_hydrostatics_command(CLI::App& app);
+void add_sections_command(CLI::App& app);
+void add_barge_command(CLI::App& app);
+void add_section_command(CLI::App& app);
+
+}  // namespace seastrip::cli

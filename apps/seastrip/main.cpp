@@ -1,0 +1,26 @@
+// seastrip: strip-theory hydrodynamics and ship motions.
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "seastrip/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"seastrip: strip-theory hydrodynamics and ship motions"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "seastrip 0.1.0");
+  seastrip::cli::add_hydrostatics_command(app);
+  seastrip::cli::add_sections_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const seastrip::Error& e) {
+    std::cerr << "seastrip: error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "seastrip: internal error: " << e.what() << '\n';
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,12 @@
+# seastrip_benchmark(<name> SOURCES ... LINK ...): a Google Benchmark program.
+# Run them from the build tree, e.g. build/release/benchmarks/bench_slicing.
+function(seastrip_benchmark name)
+  cmake_parse_arguments(B "" "" "SOURCES;LINK" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LINK} benchmark::benchmark benchmark::benchmark_main seastrip_warnings)
+endfunction()
+
+file(GLOB bench_lists ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(list ${bench_lists})
+  include(${list})
+endforeach()

@@ -1,0 +1,21 @@
+#pragma once
+// Rigid-body degrees of freedom, numbered as in DESIGN.md: 1..6 = surge, sway,
+// heave, roll, pitch, yaw (here 0-based indices). Rotations follow the right-hand
+// rule about x (forward), y (port), z (up): pitch is positive bow down.
+
+#include <array>
+#include <string_view>
+
+namespace seastrip {
+
+enum class Dof : int { surge = 0, sway = 1, heave = 2, roll = 3, pitch = 4, yaw = 5 };
+
+inline constexpr int kDofCount = 6;
+
+inline constexpr std::array<std::string_view, kDofCount> kDofNames = {
+    "surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+constexpr int index(Dof d) noexcept { return static_cast<int>(d); }
+constexpr bool is_rotation(int i) noexcept { return i >= 3; }
+
+}  // namespace seastrip

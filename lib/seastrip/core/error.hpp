@@ -1,0 +1,41 @@
+#pragma once
+// Errors seastrip throws. Physics code throws these with what was wrong; io and
+// apps add where (file, line, field) before the message reaches a person.
+
+#include <stdexcept>
+#include <string>
+
+namespace seastrip {
+
+// Any failure seastrip reports on purpose (as opposed to a bug).
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Bad input: names the source (a file, or "command line"), the place in it
+// (line, field) and what was expected. what() is the full message
+//   "<source>:<location>: <message>"
+// so it can go to stderr as it is.
+class InputError : public Error {
+ public:
+  InputError(std::string source, std::string location, std::string message);
+
+  const std::string& source() const noexcept { return source_; }
+  const std::string& location() const noexcept { return location_; }
+  const std::string& message() const noexcept { return message_; }
+
+ private:
+  std::string source_;
+  std::string location_;
+  std::string message_;
+};
+
+// A geometric problem of the hull itself (open below the waterline, empty,
+// draft above the deck...). The message says where.
+class GeometryError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace seastrip

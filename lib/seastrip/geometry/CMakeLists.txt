@@ -1,0 +1,3 @@
+seastrip_module(geometry
+  SOURCES mesh.cpp section.cpp slicer.cpp hull.cpp hydrostatics.cpp parametric.cpp offsets.cpp
+  DEPENDS seastrip_core)

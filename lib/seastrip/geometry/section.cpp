@@ -1,0 +1,166 @@
+#include "seastrip/geometry/section.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "seastrip/core/error.hpp"
+
+namespace seastrip {
+namespace {
+
+// Shoelace sums over the closed polygon of one contour (an open contour is
+// closed by its waterline chord, which lies on z = 0 and so adds nothing to the
+// area moments below; it is included for the area itself).
+struct AreaMoments {
+  double area = 0.0, first_y = 0.0, first_z = 0.0;
+};
+
+AreaMoments polygon_moments(const std::vector<Point2>& p) {
+  AreaMoments m;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& a = p[i];
+    const Point2& b = p[(i + 1) % n];
+    const double cross = a.x() * b.y() - b.x() * a.y();
+    m.area += 0.5 * cross;
+    m.first_y += cross * (a.x() + b.x()) / 6.0;
+    m.first_z += cross * (a.y() + b.y()) / 6.0;
+  }
+  return m;
+}
+
+// Splits an open contour (starboard waterline -> keel -> port waterline) at its
+// first crossing of the centreplane y = 0; returns the index of the first point
+// with y >= 0 and the crossing point, or npos if it does not cross.
+struct CentreplaneCrossing {
+  std::size_t first_port = 0;
+  Point2 point;
+  bool found = false;
+};
+
+CentreplaneCrossing find_centreplane_crossing(const std::vector<Point2>& p) {
+  CentreplaneCrossing c;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p[i].x() >= 0.0) {
+      c.first_port = i;
+      c.found = i > 0 || p[0].x() == 0.0;
+      if (i == 0) {
+        c.point = p[0];
+      } else {
+        const Point2& a = p[i - 1];
+        const Point2& b = p[i];
+        const double t = -a.x() / (b.x() - a.x());
+        c.point = a + t * (b - a);
+        c.point.x() = 0.0;
+      }
+      return c;
+    }
+  }
+  return c;
+}
+
+// Largest distance from the points of `from` to the polyline `to`, both running
+// from the keel outwards. The nearest segment is searched in a window that only
+// moves forward, so the check costs O(n) instead of O(n^2).
+double marching_distance(const std::vector<Point2>& from, const std::vector<Point2>& to) {
+  double worst = 0.0;
+  std::size_t seg = 0;
+  auto dist = [&](const Point2& q, std::size_t j) {
+    const Point2& a = to[j];
+    const Point2& b = to[j + 1];
+    const Point2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (a + t * ab - q).norm();
+  };
+  for (const Point2& q : from) {
+    double best = dist(q, seg);
+    while (seg + 2 < to.size()) {
+      const double next = dist(q, seg + 1);
+      if (next > best) break;
+      best = next;
+      ++seg;
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+// If the single open contour is mirror-symmetric about y = 0 (within tol),
+// returns its port half (keel point on the centreplane first), else empty.
+std::vector<Point2> symmetric_port_half(const WettedContour& c, double tol) {
+  const auto& p = c.points;
+  if (c.closed || p.size() < 2) return {};
+  const CentreplaneCrossing cross = find_centreplane_crossing(p);
+  if (!cross.found) return {};
+  std::vector<Point2> port{cross.point};
+  for (std::size_t i = cross.first_port; i < p.size(); ++i) {
+    if (p[i].x() < 0.0) return {};  // crosses back: not one simple half
+    if ((p[i] - port.back()).norm() > 0.0) port.push_back(p[i]);
+  }
+  std::vector<Point2> starboard{cross.point};
+  for (std::size_t i = cross.first_port; i-- > 0;) {
+    const Point2 mirrored(-p[i].x(), p[i].y());
+    if ((mirrored - starboard.back()).norm() > 0.0) starboard.push_back(mirrored);
+  }
+  if (port.size() < 2 || starboard.size() < 2) return {};
+  if (marching_distance(starboard, port) > tol || marching_distance(port, starboard) > tol) return {};
+  return port;
+}
+
+}  // namespace
+
+Section make_section(std::vector<WettedContour> contours, double symmetry_tolerance) {
+  Section s;
+  s.contours = std::move(contours);
+  AreaMoments total;
+  double z_min = 0.0;
+  for (const WettedContour& c : s.contours) {
+    if (c.points.size() < 2) throw GeometryError("a wetted contour needs at least two points");
+    for (const Point2& p : c.points) {
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+        throw GeometryError("non-finite point in a wetted contour");
+      z_min = std::min(z_min, p.y());
+    }
+    const AreaMoments m = polygon_moments(c.points);
+    total.area += m.area;
+    total.first_y += m.first_y;
+    total.first_z += m.first_z;
+    if (!c.closed) s.waterline_breadth += std::abs(c.points.back().x() - c.points.front().x());
+  }
+  s.draft = -z_min;
+  s.area = total.area;
+  if (s.area > 0.0) s.centroid = Point2(total.first_y / s.area, total.first_z / s.area);
+  if (s.waterline_breadth > 0.0 && s.draft > 0.0)
+    s.area_coefficient = s.area / (s.waterline_breadth * s.draft);
+  if (s.contours.size() == 1) s.port_half_points = symmetric_port_half(s.contours.front(), symmetry_tolerance);
+  s.symmetric = !s.port_half_points.empty();
+  return s;
+}
+
+const std::vector<Point2>& Section::port_half() const {
+  if (!symmetric)
+    throw GeometryError(fmt::format("section is not a single symmetric contour ({} contour{})",
+                                    contours.size(), contours.size() == 1 ? "" : "s"));
+  return port_half_points;
+}
+
+Section section_from_port_half(const std::vector<Point2>& port_half) {
+  if (port_half.size() < 2) throw GeometryError("a port half contour needs at least two points");
+  const Point2& keel = port_half.front();
+  const Point2& top = port_half.back();
+  if (std::abs(keel.x()) > 1e-12)
+    throw GeometryError(fmt::format("port half must start on the centreplane (y = 0), starts at y = {}", keel.x()));
+  if (std::abs(top.y()) > 1e-9)
+    throw GeometryError(fmt::format("port half must end on the waterline (z = 0), ends at z = {}", top.y()));
+  WettedContour c;
+  c.points.reserve(2 * port_half.size() - 1);
+  for (auto it = port_half.rbegin(); it != port_half.rend(); ++it) c.points.emplace_back(-it->x(), it->y());
+  c.points.insert(c.points.end(), port_half.begin() + 1, port_half.end());
+  c.points.front().y() = 0.0;
+  c.points.back().y() = 0.0;
+  return make_section({std::move(c)});
+}
+
+}  // namespace seastrip

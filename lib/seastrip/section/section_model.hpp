@@ -1,0 +1,73 @@
+#pragma once
+// The one interface every 2D section method implements (DESIGN.md: SectionModel
+// = HalfCircle | Lewis (Ursell-Tasai) | CloseFit (Frank)).
+//
+// Conventions (DESIGN.md "Conventions"):
+//  - per unit length, about the point where the centreplane meets the calm
+//    waterline (y = 0, z = 0), y to port, z up;
+//  - complex amplitudes with e^{i omega t}: x(t) = Re{X e^{i omega t}};
+//  - deep water;
+//  - incident wave zeta = zeta_a cos(omega t - k (x cos beta + y sin beta)),
+//    so at the section (x = 0) the strip sees the transverse wavenumber
+//    k sin(beta) and the vertical decay e^{k z} of the full wavenumber k.
+
+#include <array>
+#include <complex>
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "seastrip/core/environment.hpp"
+#include "seastrip/geometry/section.hpp"
+
+namespace seastrip {
+
+// Sectional added mass and radiation damping at one frequency.
+// Units: a22 [kg/m], b22 [kg/(m s)], a33, b33 as a22, b22, a44 [kg m], b44 [kg m/s],
+// a24 [kg], b24 [kg/s]. a42 = a24 and b42 = b24 by reciprocity.
+struct SectionCoefficients {
+  double omega = 0.0;  // frequency of oscillation [rad/s]
+  double a22 = 0.0, b22 = 0.0;
+  double a33 = 0.0, b33 = 0.0;
+  double a44 = 0.0, b44 = 0.0;
+  double a24 = 0.0, b24 = 0.0;
+};
+
+// Sectional wave force per unit wave amplitude, for sway (index 0), heave (1)
+// and roll (2, moment about the waterline point), phase relative to a wave
+// crest at the section's centreplane (x = 0, y = 0).
+struct SectionWaveForce {
+  std::array<std::complex<double>, 3> froude_krylov{};
+  std::array<std::complex<double>, 3> diffraction{};
+  std::array<std::complex<double>, 3> total() const {
+    return {froude_krylov[0] + diffraction[0], froude_krylov[1] + diffraction[1],
+            froude_krylov[2] + diffraction[2]};
+  }
+};
+
+// The solved problem of one section at one frequency: the radiation
+// coefficients, plus whatever the method keeps (e.g. radiation potentials on the
+// panels) to evaluate the wave force for any number of headings cheaply,
+// without solving again.
+class SectionSolution {
+ public:
+  virtual ~SectionSolution() = default;
+  virtual const SectionCoefficients& coefficients() const = 0;
+  // Wave force for the wave direction beta [rad] (DESIGN.md convention).
+  virtual SectionWaveForce wave_force(double heading_rad) const = 0;
+};
+
+class SectionModel {
+ public:
+  virtual ~SectionModel() = default;
+  virtual std::string_view name() const = 0;
+  // Solves the section at one frequency omega > 0. Throws Error (with what is
+  // wrong) for a section the method cannot take.
+  virtual std::unique_ptr<SectionSolution> solve(const Section& section, double omega,
+                                                 const Environment& env) const = 0;
+  // Infinite-frequency added masses (a22, a33, a44, a24; b = 0), where the method has them.
+  virtual SectionCoefficients infinite_frequency(const Section& section, const Environment& env) const = 0;
+};
+
+}  // namespace seastrip

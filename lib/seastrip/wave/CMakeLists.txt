@@ -1,0 +1,1 @@
+seastrip_module(wave SOURCES dispersion.cpp DEPENDS seastrip_core)

@@ -1,0 +1,27 @@
+#pragma once
+// Linear (Airy) wave dispersion and encounter frequency.
+// Conventions (DESIGN.md): zeta = zeta_a cos(omega t - k (x cos beta + y sin beta)),
+// beta the direction the waves travel measured from +x (180 deg = head seas).
+
+#include "seastrip/core/environment.hpp"
+
+namespace seastrip {
+
+// Deep water: k = omega^2 / g (seed report eq. 3.57).
+double deep_water_wavenumber(double omega, double g);
+
+// Finite depth h: omega^2 = g k tanh(k h), solved for k > 0 by safeguarded
+// Newton iteration (Boost.Math). Falls back to the deep-water value when
+// k h is so large that tanh(k h) == 1 in double precision.
+double wavenumber(double omega, const Environment& env);
+
+// Phase speed omega / k [m/s].
+double phase_speed(double omega, const Environment& env);
+
+// Encounter frequency omega_e = omega - k U cos(beta) (seed eq. 3.29, where the
+// sign of the cos term follows from beta being the direction of wave travel:
+// in head seas, beta = pi, the ship meets the crests more often). Can be zero
+// or negative in following seas; callers decide how to treat that.
+double encounter_frequency(double omega, double speed, double heading_rad, const Environment& env);
+
+}  // namespace seastrip
