@@ -1,0 +1,1 @@
+seastrip_test(test_barge SOURCES test_oscillator.cpp test_added_mass.cpp test_heave.cpp test_roll.cpp test_validity.cpp LINK seastrip_barge)
