@@ -1,0 +1,117 @@
+#include "seastrip/section/green_function.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "seastrip/section/exponential_integral.hpp"
+
+namespace seastrip {
+namespace {
+
+using cd = std::complex<double>;
+constexpr double pi = std::numbers::pi;
+constexpr cd i_pi{0.0, std::numbers::pi};
+
+// v = K w for field p and source q, w = (z + zeta) + i (y - eta). A zero imaginary
+// part is made +0 so that E1 and sgn take the same side of the cut (either side
+// gives the same H and Phi, but both must agree).
+cd scaled_argument(const Point2& p, const Point2& q, double K) {
+  return {K * (p.y() + q.y()), K * (p.x() - q.x()) + 0.0};
+}
+
+double sgn_imag(cd v) { return std::signbit(v.imag()) ? -1.0 : 1.0; }
+
+// int_a^b ln|p - q| ds and its gradient in p (Hess & Smith 1964, constant-strength
+// source panel): with xi, eta the coordinates of p along t and along the normal
+// n = (t_z, -t_y) from a, r0 = |p - a|, rL = |p - b| and theta the angle the
+// panel subtends at p (signed with eta),
+//   int ln r ds = xi ln r0 - (xi - L) ln rL - L + eta theta,
+//   grad        = t ln(r0 / rL) + n theta.
+struct LogIntegral {
+  double value, d_dy, d_dz;
+};
+
+LogIntegral log_panel_integral(const Point2& p, const Point2& a, const Point2& b, bool on_panel) {
+  const Point2 d = b - a;
+  const double L = d.norm();
+  const Point2 t = d / L;
+  const Point2 n(t.y(), -t.x());
+  const Point2 pa = p - a;
+  const double xi = pa.dot(t);
+  const double eta = on_panel ? 0.0 : pa.dot(n);
+  const double r0 = pa.norm();
+  const double rL = (p - b).norm();
+  const double theta = on_panel ? pi : std::atan2(L * eta, eta * eta + xi * (xi - L));
+  const double log_r0 = r0 > 0.0 ? std::log(r0) : 0.0;
+  const double log_rL = rL > 0.0 ? std::log(rL) : 0.0;
+  const double value = xi * log_r0 - (xi - L) * log_rL - L + eta * theta;
+  const double along = log_r0 - log_rL;
+  return {value, t.x() * along + n.x() * theta, t.y() * along + n.y() * theta};
+}
+
+}  // namespace
+
+GreenValue deep_water_green(const Point2& field, const Point2& source, double K) {
+  const double dy = field.x() - source.x();
+  const double dz = field.y() - source.y();
+  const double sz = field.y() + source.y();
+  const double r2 = dy * dy + dz * dz;
+  const double ri2 = dy * dy + sz * sz;
+  const cd v = scaled_argument(field, source, K);
+  const WaveEndpoint e = wave_endpoint(field, source, K);
+  const cd h_prime = e.h - 1.0 / v;
+  GreenValue g;
+  g.value = cd(0.5 * std::log(r2 / ri2) - 2.0 * e.h.real(), 2.0 * pi * e.exp_v.real());
+  g.d_dz = cd(dz / r2 - sz / ri2 - 2.0 * K * h_prime.real(), 2.0 * pi * K * e.exp_v.real());
+  g.d_dy = cd(dy / r2 - dy / ri2 + 2.0 * K * h_prime.imag(), -2.0 * pi * K * e.exp_v.imag());
+  return g;
+}
+
+RankinePanel rankine_panel_integral(const Point2& field, const Point2& a, const Point2& b, bool on_panel) {
+  // ln r' at p equals ln r at the mirror image p' = (y, -z), so the image part is
+  // the same panel integral at p', with d/dz flipped.
+  const LogIntegral direct = log_panel_integral(field, a, b, on_panel);
+  const LogIntegral image = log_panel_integral(Point2(field.x(), -field.y()), a, b, false);
+  return {direct.value - image.value, direct.d_dy - image.d_dy, direct.d_dz + image.d_dz};
+}
+
+WaveEndpoint wave_endpoint(const Point2& field, const Point2& end, double K) {
+  const cd v = scaled_argument(field, end, K);
+  if (v == cd(0.0, 0.0)) {
+    constexpr double euler_gamma = 0.577215664901532860606512090082402431;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {cd(-euler_gamma, 0.0), cd(inf, 0.0), cd(1.0, 0.0)};
+  }
+  const cd s = scaled_exponential_integral_e1(v);  // e^v E1(v)
+  const cd ev = std::exp(v);
+  const cd branch = sgn_imag(v) * i_pi;
+  return {s + std::log(v) + branch * (ev - 1.0), s + branch * ev, ev};
+}
+
+GreenValue wave_panel_integral(const WaveEndpoint& a, const WaveEndpoint& b, const Point2& tangent,
+                               double K) {
+  // w(s) = w_a + s c along the panel with c = t_z - i t_y, so ds = dv / (K c).
+  const cd c(tangent.y(), -tangent.x());
+  const cd d_phi = (b.phi - a.phi) / c;
+  const cd d_h = (b.h - a.h) / c;
+  const cd d_exp = (b.exp_v - a.exp_v) / c;
+  GreenValue g;
+  g.value = cd(-2.0 * d_phi.real() / K, 2.0 * pi * d_exp.real() / K);
+  g.d_dz = cd(-2.0 * d_h.real(), 2.0 * pi * d_exp.real());
+  g.d_dy = cd(2.0 * d_h.imag(), -2.0 * pi * d_exp.imag());
+  return g;
+}
+
+GreenValue panel_green_integral(const Point2& field, const Point2& a, const Point2& b, double K,
+                                bool on_panel) {
+  const RankinePanel r = rankine_panel_integral(field, a, b, on_panel);
+  const Point2 t = (b - a).normalized();
+  GreenValue g = wave_panel_integral(wave_endpoint(field, a, K), wave_endpoint(field, b, K), t, K);
+  g.value += r.value;
+  g.d_dy += r.d_dy;
+  g.d_dz += r.d_dz;
+  return g;
+}
+
+}  // namespace seastrip

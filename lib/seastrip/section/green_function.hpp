@@ -1,0 +1,87 @@
+#pragma once
+// Deep-water 2D pulsating-source Green function and its integrals over straight
+// panels, for the Frank close-fit method (close_fit.hpp).
+//
+// Field point p = (y, z), source q = (eta, zeta), both in the fluid z <= 0;
+// K = omega^2 / g; time factor e^{i omega t}. The potential of a unit source
+// pulsating as Re{e^{i omega t}} is (Wehausen & Laitone 1960 eq. 13.32; Frank 1967
+// eq. 6; Journee & Adegeest, SEAWAY theoretical manual, TU Delft report 1370, ch. 4;
+// all rewritten here for e^{i omega t}, y to port, z up):
+//
+//   G(p, q) = ln r - ln r'
+//           + 2 PV int_0^inf e^{k (z + zeta)} cos(k (y - eta)) / (K - k) dk
+//           + 2 pi i e^{K (z + zeta)} cos(K (y - eta)),
+//
+// r = |p - q|, r' = |p - q'| with q' = (eta, -zeta) the image above the surface.
+// It satisfies G_z = K G on z = 0 (both parts of the sum give -2 zeta / r0^2 there
+// and cancel), and the added regular wave makes it outgoing:
+// G -> 2 pi i e^{K (z + zeta)} e^{-i K |y - eta|} for |y| -> inf, i.e. waves
+// Re{e^{i (omega t - K |y|)}} running away from the source. Limits: K -> 0 gives
+// ln r + ln r' + const (rigid wall), K -> inf gives ln r - ln r' (phi = 0 on z = 0).
+//
+// With the complex variable w = (z + zeta) + i (y - eta) (Re w <= 0), the wave
+// integral is closed by the exponential integral (A&S 5.1.28 with the pole at k = K
+// taken as a principal value, exponential_integral.hpp):
+//
+//   G = ln r - ln r' - 2 Re H(K w) + 2 pi i Re e^{K w},
+//   H(v) = e^v E1(v) + i pi sgn(Im v) e^v.
+//
+// The term i pi sgn(Im v) e^v is the wave part's 2 pi e^{K X} sin(K |y - eta|): it
+// turns e^v E1(v), which jumps across the cut v < 0, into the analytic continuation
+// H, regular on the whole half plane Re v < 0. H has the antiderivative
+//
+//   Phi(v) = e^v E1(v) + ln v + i pi sgn(Im v) (e^v - 1),  Phi' = H,  H' = H - 1/v,
+//
+// also regular across v < 0 (the jumps of the three terms cancel) and finite at
+// v = 0 (Phi(0) = -gamma). Since w is linear along a straight panel, the wave part of
+// a panel integral and of its gradient is a difference of Phi (resp. H) at the two
+// panel ends: one E1 per panel end per field point, shared by adjacent panels. The
+// Rankine part ln r - ln r' is integrated analytically as usual (Hess & Smith 1964).
+
+#include <complex>
+
+#include "seastrip/geometry/section.hpp"
+
+namespace seastrip {
+
+// A complex (e^{i omega t}) value with its gradient with respect to the field point.
+struct GreenValue {
+  std::complex<double> value{};
+  std::complex<double> d_dy{};
+  std::complex<double> d_dz{};
+};
+
+// G(p, q) and grad_p G for a point source (p != q, K > 0).
+GreenValue deep_water_green(const Point2& field, const Point2& source, double K);
+
+// int_panel (ln r - ln r') ds and its gradient with respect to the field point, for
+// the straight panel from a to b. `on_panel` says the field point is the panel's own
+// collocation point: the gradient is then the limit from the side of the normal
+// (t_z, -t_y) (t = (b - a)/|b - a|), where the normal derivative of int ln r is pi.
+struct RankinePanel {
+  double value = 0.0;
+  double d_dy = 0.0;
+  double d_dz = 0.0;
+};
+RankinePanel rankine_panel_integral(const Point2& field, const Point2& a, const Point2& b,
+                                    bool on_panel = false);
+
+// Phi, H and e^v at v = K (w) for one panel end (field point p, panel end e).
+struct WaveEndpoint {
+  std::complex<double> phi{};  // Phi(v)
+  std::complex<double> h{};    // H(v)
+  std::complex<double> exp_v{};
+};
+WaveEndpoint wave_endpoint(const Point2& field, const Point2& end, double K);
+
+// The wave part of a panel integral, int_a^b (G - ln r + ln r') ds, and its
+// gradient, from the two panel ends (unit tangent t = (b - a)/|b - a|).
+GreenValue wave_panel_integral(const WaveEndpoint& a, const WaveEndpoint& b, const Point2& tangent,
+                               double K);
+
+// The whole panel integral int_a^b G ds with its gradient (tests and one-off use;
+// the solver assembles from the two parts to reuse panel ends and Rankine parts).
+GreenValue panel_green_integral(const Point2& field, const Point2& a, const Point2& b, double K,
+                                bool on_panel = false);
+
+}  // namespace seastrip
