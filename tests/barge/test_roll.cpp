@@ -168,7 +168,12 @@ TEST(BargeRoll, NegativeGmIsReportedAndRefused) {
   EXPECT_TRUE(std::isnan(b.roll_natural_period()));
   RegularWave w;
   w.omega = 0.5;
-  EXPECT_THROW(b.respond(w, DampingSpec::ratio(0.1), DampingSpec::ratio(0.05)), Error);
+  const BargeResponse r = b.respond(w, DampingSpec::ratio(0.1), DampingSpec::ratio(0.05));
+  EXPECT_FALSE(r.validity.roll_stable);
+  EXPECT_FALSE(r.validity.ok());
+  EXPECT_TRUE(std::isnan(r.roll.amplitude));
+  EXPECT_FALSE(r.validity.warnings.empty());
+  EXPECT_GT(r.heave.amplitude, 0.0);
   EXPECT_THROW(b.roll_oscillator(DampingSpec::ratio(0.05), 0.5), Error);
   // Heave is unaffected.
   EXPECT_GT(b.heave_natural_period(), 0.0);

@@ -1,10 +1,12 @@
 #include "seastrip/barge/barge.hpp"
 
+#include <algorithm>
 #include <boost/math/special_functions/bessel.hpp>
 #include <boost/math/special_functions/gamma.hpp>
 #include <boost/math/special_functions/sinc.hpp>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <numbers>
 
 #include "seastrip/core/error.hpp"
@@ -155,8 +157,9 @@ double Barge::roll_added_inertia() const noexcept {
   return 0.0;
 }
 
-// C44 = rho g V GM (Journee & Massie 2001, eq. 2-... metacentric stability;
-// wall-sided, so it holds to the bilge-emergence / deck-immersion angle).
+// C44 = rho g V GM: initial (metacentric) stability, Journee & Massie (2001)
+// ch. 2. The box is wall-sided, so the waterplane and with it BM stay those of
+// the upright barge up to the bilge-emergence or deck-immersion angle.
 double Barge::roll_stiffness() const noexcept {
   return env_.rho * env_.g * displaced_volume() * gm();
 }
@@ -295,7 +298,19 @@ BargeResponse Barge::respond(const RegularWave& wave, const DampingSpec& heave_d
   }
 
   out.heave = respond_dof(heave_oscillator(heave_damping, omega_e), omega_e, heave_force);
-  out.roll = respond_dof(roll_oscillator(roll_damping, omega_e), omega_e, roll_moment);
+  if (roll_stiffness() > 0.0) {
+    out.roll = respond_dof(roll_oscillator(roll_damping, omega_e), omega_e, roll_moment);
+  } else {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    v.roll_stable = false;
+    out.roll.encounter_frequency = omega_e;
+    out.roll.force = roll_moment;
+    out.roll.inertia = roll_inertia() + roll_added_inertia();
+    out.roll.stiffness = roll_stiffness();
+    out.roll.damping = out.roll.damping_ratio = out.roll.frequency_ratio = out.roll.daf = nan;
+    out.roll.motion = {nan, nan};
+    out.roll.amplitude = out.roll.phase = out.roll.phase_lag = nan;
+  }
   // Seed eq. 3.52-3.53: the Morison diffraction term needs lambda > 5 D_C, D_C = B.
   const double k = deep_water_wavenumber(wave.omega, env_.g);
   v.wavelength = 2.0 * kPi / k;
@@ -333,8 +348,8 @@ BargeResponse Barge::respond(const RegularWave& wave, const DampingSpec& heave_d
   const double bilge = std::atan(2.0 * p_.draft / p_.breadth);
   const double deck = std::isnan(p_.depth) ? kPi / 2.0 : std::atan(2.0 * freeboard / p_.breadth);
   v.roll_limit = std::min({limits.roll_max, bilge, deck});
-  v.small_roll = out.roll.amplitude <= v.roll_limit;
-  if (!v.small_roll)
+  v.small_roll = v.roll_stable && out.roll.amplitude <= v.roll_limit;
+  if (v.roll_stable && !v.small_roll)
     v.warnings.push_back(fmt::format(
         "roll amplitude {:.2f} deg > {:.2f} deg (min of {:.1f} deg, bilge emergence {:.1f} deg"
         "{}): not a small motion",

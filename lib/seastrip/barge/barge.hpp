@@ -15,6 +15,7 @@
 
 #include <complex>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -99,7 +100,7 @@ struct MotionLimits {
   double heave_fraction = 0.25;
   // Roll <= min(this, bilge emergence atan(2D/B), deck-edge immersion atan(2f/B)):
   // beyond them the waterplane is no longer the rectangle BL of eq. 3.42 and BM.
-  double roll_max = 10.0 * 3.14159265358979323846 / 180.0;  // [rad]
+  double roll_max = 10.0 * std::numbers::pi / 180.0;  // [rad]
 };
 
 struct Validity {
@@ -109,6 +110,7 @@ struct Validity {
   bool deep_water = true;               // depth > lambda / 2
   bool wave_not_breaking = true;        // H / lambda < 1/7
   bool encounter_positive = true;       // w_e > 0 (false: following waves overtake the barge)
+  bool roll_stable = true;              // GM > 0; false: the roll response is NaN
   double heave_limit = 0;               // [m]
   double roll_limit = 0;                // [rad]
   bool small_heave = true;
@@ -116,8 +118,8 @@ struct Validity {
   std::vector<std::string> warnings;    // one sentence per failed check
 
   bool ok() const noexcept {
-    return long_wave && deep_water && wave_not_breaking && encounter_positive && small_heave &&
-           small_roll;
+    return long_wave && deep_water && wave_not_breaking && encounter_positive && roll_stable &&
+           small_heave && small_roll;
   }
 };
 
@@ -189,7 +191,9 @@ class Barge {
   Oscillator heave_oscillator(const DampingSpec& damping, double omega) const;
   Oscillator roll_oscillator(const DampingSpec& damping, double omega) const;
 
-  // Heave and roll in one regular wave, with the validity checks.
+  // Heave and roll in one regular wave, with the validity checks. With GM <= 0
+  // the roll part is NaN and validity.roll_stable false (so a sweep over KG can
+  // run through the stability limit), heave is still given.
   BargeResponse respond(const RegularWave& wave, const DampingSpec& heave_damping,
                         const DampingSpec& roll_damping, const MotionLimits& limits = {}) const;
 
