@@ -1,0 +1,549 @@
+#include "seastrip/section/lewis.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <boost/math/quadrature/gauss.hpp>
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+
+#include "seastrip/core/error.hpp"
+#include "seastrip/section/exponential_integral.hpp"
+
+namespace seastrip {
+namespace {
+
+using cd = std::complex<double>;
+constexpr double pi = std::numbers::pi;
+constexpr cd I{0.0, 1.0};
+
+// ---------------------------------------------------------------------------
+// Conformality of the Lewis map.
+//
+// dQ/dvarsigma = M_s (1 + a1 varsigma^-2 - 3 a3 varsigma^-4) vanishes where
+// t = varsigma^-2 solves -3 a3 t^2 + a1 t + 1 = 0. The map is one to one on the
+// fluid (|varsigma| >= 1) iff both roots have |t| > 1:
+//  - a3 > 0: real roots of opposite sign; outside [-1, 1] iff the quadratic is
+//    positive at t = +-1, i.e. a3 < (1 - |a1|) / 3;
+//  - a3 < 0: for |a1| < 1 the roots are complex with |t|^2 = -1/(3 a3), > 1 iff
+//    a3 > -1/3 (real roots inside the unit disc would need a1^2 > 4).
+// Eliminating a1 with eq. 7.93 these two limits are exactly the two bounds of
+// eq. 7.95 (a3 = -1/3 is where 9 - 2 c1 = 0, the square root of eq. 7.92 dies).
+// At either limit the contour has a cusp (a re-entrant corner) and beyond it
+// loops through itself.
+// ---------------------------------------------------------------------------
+bool conformal(double a1, double a3) { return a3 > -1.0 / 3.0 && a3 < (1.0 - std::abs(a1)) / 3.0; }
+
+LewisForm make_form(double breadth, double draft, double sigma) {
+  LewisForm f;
+  f.breadth = breadth;
+  f.draft = draft;
+  f.area_coefficient = sigma;
+  const double h0 = breadth / (2.0 * draft);
+  f.half_breadth_draft_ratio = h0;
+  // Journee & Massie (2001) eqs. 7.91-7.93.
+  const double r = (h0 - 1.0) / (h0 + 1.0);
+  const double c1 = 3.0 + 4.0 * sigma / pi + (1.0 - 4.0 * sigma / pi) * r * r;
+  f.a3 = (-c1 + 3.0 + std::sqrt(std::max(0.0, 9.0 - 2.0 * c1))) / c1;
+  f.a1 = r * (f.a3 + 1.0);
+  f.scale = breadth / (2.0 * (1.0 + f.a1 + f.a3));  // eq. 7.90
+  return f;
+}
+
+// Gauss-Legendre nodes on the port half, theta in [0, pi/2]; the integrands
+// (potentials times contour derivatives) are analytic in theta, so the rule
+// converges exponentially; 96 nodes keep the force integrals at ~1e-12 and give
+// at least twice as many collocation equations as unknowns up to 40 multipoles.
+constexpr unsigned node_count = 96;
+
+struct Node {
+  double theta = 0.0, weight = 0.0;
+  cd varsigma;          // e^{i theta}
+  double u = 0.0, y = 0.0;    // dimensionless (/M_s): u = -z depth, y to port
+  double du = 0.0, dy = 0.0;  // d/dtheta
+};
+
+std::vector<Node> make_nodes(const LewisForm& f) {
+  using rule = boost::math::quadrature::gauss<double, node_count>;
+  const auto& x = rule::abscissa();
+  const auto& w = rule::weights();
+  std::vector<Node> nodes;
+  nodes.reserve(node_count);
+  auto add = [&](double xi, double wi) {
+    Node n;
+    n.theta = 0.25 * pi * (1.0 + xi);
+    n.weight = 0.25 * pi * wi;
+    n.varsigma = std::polar(1.0, n.theta);
+    const double s1 = std::sin(n.theta), c1 = std::cos(n.theta);
+    const double s3 = std::sin(3.0 * n.theta), c3 = std::cos(3.0 * n.theta);
+    n.u = (1.0 - f.a1) * c1 + f.a3 * c3;
+    n.y = (1.0 + f.a1) * s1 - f.a3 * s3;
+    n.du = -(1.0 - f.a1) * s1 - 3.0 * f.a3 * s3;
+    n.dy = (1.0 + f.a1) * c1 - 3.0 * f.a3 * c3;
+    nodes.push_back(n);
+  };
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    add(x[i], w[i]);
+    if (x[i] != 0.0) add(-x[i], w[i]);
+  }
+  return nodes;
+}
+
+// ---------------------------------------------------------------------------
+// Basis functions. Each is a real harmonic function phi = Re g(Q) with stream
+// function psi = Im g(Q) (Cauchy-Riemann in (u, y): phi_u = psi_y, phi_y = -psi_u;
+// along the contour from keel to waterline d psi/ds = d phi/dn with n pointing
+// into the fluid). Free-surface condition (deep water, z up, e^{i omega t}):
+// phi_z = K phi, i.e. d phi/du = -K phi at u = 0; in the varsigma plane on the
+// line varsigma = i s it reads d phi/d Re(varsigma) = -K Q'(i s) phi with
+// Q'(i s) = M_s (1 - a1/s^2 - 3 a3/s^4). Matching powers of s gives the
+// multipoles (all lengths / M_s, K~ = K M_s):
+//  heave (even in y), m >= 1:
+//   varsigma^-2m + K~ [varsigma^-(2m-1)/(2m-1) + a1 varsigma^-(2m+1)/(2m+1) - 3 a3 varsigma^-(2m+3)/(2m+3)]
+//  sway/roll (odd in y), m >= 1: i times
+//   varsigma^-(2m+1) + K~ [varsigma^-2m/(2m) + a1 varsigma^-(2m+2)/(2m+2) - 3 a3 varsigma^-(2m+4)/(2m+4)]
+// (Tasai's forms; for a1 = a3 = 0 Ursell's 1949 cos(2m theta)/r^2m + ...).
+//
+// The wave terms sit at the origin of the physical plane. With
+//   G(Q) = PV int_0^inf e^{-k Q}/(k - K) dk = conj(e^{K w} [E1(K w) + i pi]),
+//   w = z + i y (y >= 0),
+// (substitute t = k - K, s = -t w; the straight path through s = 0 is the
+// principal value, which is the principal-branch E1 plus i pi), the heave
+// source potential is Re G = PV int e^{kz} cos(ky)/(k - K) dk and the
+// standing wave Re(pi e^{-K Q}) = pi e^{Kz} cos(Ky). Far away Re G ->
+// -pi e^{Kz} sin(K|y|), so Re(pi e^{-KQ}) + i Re G -> pi e^{Kz} e^{-iK|y|}: an
+// outgoing wave for e^{i omega t}. The sway dipole is the y-derivative kind:
+// Re[i (1/Q + K G)] = PV int k e^{kz} sin(ky)/(k - K) dk -> pi K e^{Kz} cos(Ky),
+// with the standing wave Re(i pi K e^{-KQ}) = pi K e^{Kz} sin(Ky); the outgoing
+// combination is dipole - i standing -> pi K e^{Kz} e^{-iKy} (y > 0).
+// ---------------------------------------------------------------------------
+
+struct WaveTerms {
+  cd standing;  // pi e^{-K Q}
+  cd source;    // G(Q)
+};
+
+WaveTerms wave_terms(double K, const Node& n) {
+  // w = z + i y with y >= +0, so that on the keel (y = 0) E1 is taken from
+  // above the cut, as the formula for G requires.
+  const cd kw(-K * n.u, std::max(K * n.y, 0.0));
+  const cd F = scaled_exponential_integral_e1(kw) + I * pi * std::exp(kw);
+  const cd Q(n.u, n.y);
+  return {pi * std::exp(-K * Q), std::conj(F)};
+}
+
+// Least-squares fit of one symmetry class. Columns: the (complex-combined) wave
+// term, then for the antisymmetric class a constant stream function, then the
+// multipoles. Returns the coefficients for each right-hand side.
+struct Fit {
+  Eigen::MatrixXcd coef;  // (columns) x (rhs)
+};
+
+Eigen::MatrixXcd least_squares(const Eigen::MatrixXcd& stream, const Eigen::MatrixXd& rhs, Eigen::Index cols) {
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXcd> qr(stream.leftCols(cols));
+  return qr.solve(rhs.cast<cd>());
+}
+
+struct Integrals {
+  cd du, dy, dr;  // int phi du, int phi dy, int phi d(r^2/2) over the port half (dimensionless)
+};
+
+Integrals integrate(const std::vector<Node>& nodes, const Eigen::VectorXcd& phi) {
+  Integrals s;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const Node& n = nodes[i];
+    const cd p = phi(static_cast<Eigen::Index>(i)) * n.weight;
+    s.du += p * n.du;
+    s.dy += p * n.dy;
+    s.dr += p * (n.u * n.du + n.y * n.dy);
+  }
+  return s;
+}
+
+// Everything the solver produces at one frequency.
+struct State {
+  LewisRadiation radiation;
+  std::vector<Node> nodes;
+  Eigen::VectorXcd phi2, phi3, phi4;  // dimensionless unit-velocity potentials at the nodes
+};
+
+State solve_state(const LewisForm& f, double omega, const Environment& env, const UrsellTasaiOptions& opt) {
+  if (!(omega > 0.0) || !std::isfinite(omega)) throw Error(fmt::format("Ursell-Tasai: omega must be > 0, got {}", omega));
+  if (!env.deep_water()) throw Error("Ursell-Tasai: only deep water is implemented");
+  if (!(f.scale > 0.0)) throw Error("Ursell-Tasai: Lewis form has no size");
+  if (!conformal(f.a1, f.a3))
+    throw Error(fmt::format("Ursell-Tasai: Lewis form a1 = {}, a3 = {} is not conformal", f.a1, f.a3));
+  const int max_m = std::max(opt.max_multipoles, opt.min_multipoles);
+  const int step = std::max(opt.step, 1);
+
+  const std::vector<Node> nodes = make_nodes(f);
+  const auto rows = static_cast<Eigen::Index>(nodes.size());
+  const double Ms = f.scale;
+  const double K = omega * omega / env.g * Ms;  // K~ = K M_s
+  const double a1 = f.a1, a3 = f.a3;
+
+  // Potential and stream-function values of every basis function at the nodes.
+  const Eigen::Index sym_cols = 1 + max_m, anti_cols = 2 + max_m;
+  Eigen::MatrixXcd sym_phi(rows, sym_cols), sym_psi(rows, sym_cols);
+  Eigen::MatrixXcd anti_phi(rows, anti_cols), anti_psi(rows, anti_cols);
+  Eigen::MatrixXd sym_rhs(rows, 1), anti_rhs(rows, 2);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const Node& n = nodes[static_cast<std::size_t>(i)];
+    const WaveTerms wt = wave_terms(K, n);
+    const cd Q(n.u, n.y);
+    sym_phi(i, 0) = wt.standing.real() + I * wt.source.real();
+    sym_psi(i, 0) = wt.standing.imag() + I * wt.source.imag();
+    const cd dipole = I * (1.0 / Q + K * wt.source);
+    const cd standing_dipole = I * K * wt.standing;
+    anti_phi(i, 0) = dipole.real() - I * standing_dipole.real();
+    anti_psi(i, 0) = dipole.imag() - I * standing_dipole.imag();
+    anti_phi(i, 1) = 0.0;
+    anti_psi(i, 1) = 1.0;
+    // Powers varsigma^-n on |varsigma| = 1: e^{-i n theta}.
+    const cd inv = std::conj(n.varsigma);
+    std::vector<cd> p(static_cast<std::size_t>(2 * max_m + 5));
+    p[0] = 1.0;
+    for (std::size_t k = 1; k < p.size(); ++k) p[k] = p[k - 1] * inv;
+    for (int m = 1; m <= max_m; ++m) {
+      const auto m2 = static_cast<std::size_t>(2 * m);
+      const double dm = 2.0 * m;
+      const cd sym = p[m2] + K * (p[m2 - 1] / (dm - 1.0) + a1 * p[m2 + 1] / (dm + 1.0) - 3.0 * a3 * p[m2 + 3] / (dm + 3.0));
+      const cd anti = I * (p[m2 + 1] + K * (p[m2] / dm + a1 * p[m2 + 2] / (dm + 2.0) - 3.0 * a3 * p[m2 + 4] / (dm + 4.0)));
+      sym_phi(i, m) = sym.real();
+      sym_psi(i, m) = sym.imag();
+      anti_phi(i, 1 + m) = anti.real();
+      anti_psi(i, 1 + m) = anti.imag();
+    }
+    // Body conditions on the stream function (unit velocities; see lewis.hpp):
+    // heave psi = -y, sway psi = z = -u (+ const), roll psi = -r^2/2 (+ const).
+    sym_rhs(i, 0) = -n.y;
+    anti_rhs(i, 0) = -n.u;
+    anti_rhs(i, 1) = -0.5 * (n.u * n.u + n.y * n.y);
+  }
+
+  const double rho = env.rho;
+  auto coefficients_with = [&](int m, State& out) {
+    const Eigen::MatrixXcd cs = least_squares(sym_psi, sym_rhs, 1 + m);
+    const Eigen::MatrixXcd ca = least_squares(anti_psi, anti_rhs, 2 + m);
+    out.phi3 = sym_phi.leftCols(1 + m) * cs.col(0);
+    out.phi2 = anti_phi.leftCols(2 + m) * ca.col(0);
+    out.phi4 = anti_phi.leftCols(2 + m) * ca.col(1);
+    const Integrals i2 = integrate(nodes, out.phi2), i3 = integrate(nodes, out.phi3), i4 = integrate(nodes, out.phi4);
+    // a_ij = -rho Re int phi_j n_i ds, b_ij = rho omega Im int phi_j n_i ds over
+    // the whole contour (n into the fluid); on the port half n_y ds = dz = -M_s du,
+    // n_z ds = -M_s dy, n_4 ds = -d(r^2/2), and both halves contribute alike.
+    LewisRadiation r;
+    SectionCoefficients& c = r.coefficients;
+    c.omega = omega;
+    const double M2 = Ms * Ms, M3 = M2 * Ms, M4 = M2 * M2;
+    c.a33 = 2.0 * rho * M2 * i3.dy.real();
+    c.b33 = -2.0 * rho * omega * M2 * i3.dy.imag();
+    c.a22 = 2.0 * rho * M2 * i2.du.real();
+    c.b22 = -2.0 * rho * omega * M2 * i2.du.imag();
+    c.a44 = 2.0 * rho * M4 * i4.dr.real();
+    c.b44 = -2.0 * rho * omega * M4 * i4.dr.imag();
+    c.a24 = 2.0 * rho * M3 * i4.du.real();
+    c.b24 = -2.0 * rho * omega * M3 * i4.du.imag();
+    r.a42 = 2.0 * rho * M3 * i2.dr.real();
+    r.b42 = -2.0 * rho * omega * M3 * i2.dr.imag();
+    // Far field: heave phi -> M_s C pi e^{Kz} e^{-iK|y|} per unit velocity, so the
+    // wave per unit displacement is (omega^2/g) M_s pi |C| = K~ pi |C|; sway and
+    // roll carry the dipole's extra factor pi K~.
+    r.heave_wave_ratio = K * pi * std::abs(cs(0, 0));
+    r.sway_wave_ratio = K * K * pi * std::abs(ca(0, 0));
+    r.roll_wave_ratio = Ms * K * K * pi * std::abs(ca(0, 1));
+    r.multipoles = m;
+    out.radiation = r;
+  };
+
+  // Adaptive truncation: relative change against the size of each mode's
+  // coefficients (a and b/omega), with a floor of 1e-3 of the natural scale
+  // rho M_s^(2,3,4) so that identically vanishing ones (a circle's roll) do not
+  // stall on round-off.
+  auto change = [&](const LewisRadiation& p, const LewisRadiation& q) {
+    const SectionCoefficients &x = p.coefficients, &y = q.coefficients;
+    auto rel = [&](double a0, double b0, double a1_, double b1_, double floor) {
+      const double scale = std::max({std::abs(a1_), std::abs(b1_) / omega, floor});
+      return std::max(std::abs(a1_ - a0), std::abs(b1_ - b0) / omega) / scale;
+    };
+    const double M2 = rho * Ms * Ms;
+    return std::max({rel(x.a22, x.b22, y.a22, y.b22, 1e-3 * M2), rel(x.a33, x.b33, y.a33, y.b33, 1e-3 * M2),
+                     rel(x.a44, x.b44, y.a44, y.b44, 1e-3 * M2 * Ms * Ms),
+                     rel(x.a24, x.b24, y.a24, y.b24, 1e-3 * M2 * Ms)});
+  };
+
+  // Truncation error. The multipoles are analytic at the waterline point but the
+  // potential is not: where the body meets the free surface at a right angle the
+  // free-surface condition leaves terms like K r^2 log r (as for Ursell's
+  // circle), so the series converges only algebraically; measured on the
+  // semicircle the error falls as 1/M^2 (M multipoles; report and
+  // test_lewis_convergence.cpp). Each value is therefore Richardson-extrapolated
+  // from M and M/2 multipoles, E(M) = (4 v(M) - v(M/2)) / 3, which gains about
+  // two orders of magnitude, and the truncation stops when E changes by less than
+  // the tolerance from M - step to M.
+  std::vector<State> plain(static_cast<std::size_t>(max_m) + 1);
+  std::vector<bool> have(plain.size(), false);
+  auto plain_at = [&](int mm) -> const State& {
+    const auto idx = static_cast<std::size_t>(mm);
+    if (!have[idx]) {
+      coefficients_with(mm, plain[idx]);
+      have[idx] = true;
+    }
+    return plain[idx];
+  };
+  auto extrapolated = [&](int mm) {
+    const State& a = plain_at(mm);
+    if (!opt.extrapolate) return a;
+    const State& b = plain_at(std::max(mm / 2, 1));
+    State e;
+    auto mix = [](double x, double y) { return (4.0 * x - y) / 3.0; };
+    e.phi2 = (4.0 * a.phi2 - b.phi2) / 3.0;
+    e.phi3 = (4.0 * a.phi3 - b.phi3) / 3.0;
+    e.phi4 = (4.0 * a.phi4 - b.phi4) / 3.0;
+    LewisRadiation& r = e.radiation;
+    const LewisRadiation &p = a.radiation, &q = b.radiation;
+    r = p;
+    SectionCoefficients& c = r.coefficients;
+    const SectionCoefficients &x = p.coefficients, &y = q.coefficients;
+    c.a22 = mix(x.a22, y.a22), c.b22 = mix(x.b22, y.b22);
+    c.a33 = mix(x.a33, y.a33), c.b33 = mix(x.b33, y.b33);
+    c.a44 = mix(x.a44, y.a44), c.b44 = mix(x.b44, y.b44);
+    c.a24 = mix(x.a24, y.a24), c.b24 = mix(x.b24, y.b24);
+    r.a42 = mix(p.a42, q.a42), r.b42 = mix(p.b42, q.b42);
+    r.sway_wave_ratio = mix(p.sway_wave_ratio, q.sway_wave_ratio);
+    r.heave_wave_ratio = mix(p.heave_wave_ratio, q.heave_wave_ratio);
+    r.roll_wave_ratio = mix(p.roll_wave_ratio, q.roll_wave_ratio);
+    return e;
+  };
+
+  int m = std::max(opt.min_multipoles, 2);
+  State st = extrapolated(m);
+  while (m < max_m) {
+    const int m_next = std::min(m + step, max_m);
+    State next = extrapolated(m_next);
+    const double d = change(st.radiation, next.radiation);
+    st = std::move(next);
+    st.radiation.last_change = d;
+    m = m_next;
+    if (d < opt.tolerance) {
+      st.radiation.converged = true;
+      break;
+    }
+  }
+  st.nodes = nodes;
+  return st;
+}
+
+// The solved section: radiation coefficients plus the unit-velocity potentials
+// on the contour nodes, from which the wave force of any heading follows.
+class LewisSolution final : public SectionSolution {
+ public:
+  LewisSolution(const LewisForm& form, State state, const Environment& env) : env_(env), form_(form) {
+    const double Ms = form.scale;
+    coefficients_ = state.radiation.coefficients;
+    nodes_.reserve(state.nodes.size());
+    for (std::size_t i = 0; i < state.nodes.size(); ++i) {
+      const Node& n = state.nodes[i];
+      const auto j = static_cast<Eigen::Index>(i);
+      NodeData d;
+      d.y = Ms * n.y;
+      d.z = -Ms * n.u;
+      d.w_dy = n.weight * Ms * n.dy;
+      d.w_dz = -n.weight * Ms * n.du;
+      d.w_dr = n.weight * Ms * Ms * (n.u * n.du + n.y * n.dy);
+      d.phi2 = Ms * state.phi2(j);
+      d.phi3 = Ms * state.phi3(j);
+      d.phi4 = Ms * Ms * state.phi4(j);
+      nodes_.push_back(d);
+    }
+  }
+
+  const SectionCoefficients& coefficients() const override { return coefficients_; }
+
+  // Froude-Krylov: F_j = -int p n_j ds with the incident pressure
+  // p = rho g e^{kz} e^{-i k y sin(beta)} per unit amplitude, over both halves of
+  // the Lewis contour. Diffraction in the Salvesen-Tuck-Faltinsen (1970) form:
+  // by Green's theorem between the diffraction potential and the radiation
+  // potential phi_j (unit velocity), F_j^D = i omega rho int phi_j d phi_7/dn ds
+  // = -i omega rho int phi_j d phi_0/dn ds, and with the incident potential
+  // phi_0 = (i g/omega) e^{kz - i k y sin(beta)} (x = 0),
+  //   F_j^D = omega^2 rho int phi_j e^{kz - i k y sin(beta)} (n_z - i sin(beta) n_y) ds.
+  // Exact in beam seas (the 2D Haskind relation); for other headings it is STF's
+  // slender-body approximation (2D diffraction potential at the wave frequency).
+  SectionWaveForce wave_force(double heading_rad) const override {
+    const double omega = coefficients_.omega;
+    const double k = omega * omega / env_.g;
+    const double sb = std::sin(heading_rad);
+    const double q = k * sb;
+    const double rho = env_.rho;
+    SectionWaveForce f;
+    for (const NodeData& n : nodes_) {
+      for (const double side : {1.0, -1.0}) {
+        const double y = side * n.y;
+        const cd e = std::exp(cd(k * n.z, -q * y));
+        // Normals (into the fluid) times ds on this side: n_y flips, n_z does not,
+        // n_4 = y n_z - z n_y flips.
+        const double ny = side * n.w_dz, nz = -n.w_dy, n4 = -side * n.w_dr;
+        const cd phi2 = side * n.phi2, phi3 = n.phi3, phi4 = side * n.phi4;
+        f.froude_krylov[0] -= rho * env_.g * e * ny;
+        f.froude_krylov[1] -= rho * env_.g * e * nz;
+        f.froude_krylov[2] -= rho * env_.g * e * n4;
+        const cd w = omega * omega * rho * e * (nz - I * sb * ny);
+        f.diffraction[0] += w * phi2;
+        f.diffraction[1] += w * phi3;
+        f.diffraction[2] += w * phi4;
+      }
+    }
+    return f;
+  }
+
+ private:
+  struct NodeData {
+    double y = 0.0, z = 0.0;           // port-side node [m]
+    double w_dy = 0.0, w_dz = 0.0, w_dr = 0.0;  // weight times dy, dz, d(r^2/2) [m, m, m^2]
+    cd phi2, phi3, phi4;               // unit-velocity potentials [m^2/s per m/s, m^3/s per rad/s]
+  };
+  Environment env_;
+  LewisForm form_;
+  SectionCoefficients coefficients_;
+  std::vector<NodeData> nodes_;
+};
+
+}  // namespace
+
+Point2 LewisForm::point(double theta) const {
+  const double y = scale * ((1.0 + a1) * std::sin(theta) - a3 * std::sin(3.0 * theta));
+  const double z = -scale * ((1.0 - a1) * std::cos(theta) + a3 * std::cos(3.0 * theta));
+  return {y, z};
+}
+
+std::vector<Point2> LewisForm::port_half(int n) const {
+  std::vector<Point2> pts;
+  pts.reserve(static_cast<std::size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) pts.push_back(point(0.5 * pi * i / n));
+  pts.front().x() = 0.0;
+  pts.back().y() = 0.0;
+  return pts;
+}
+
+LewisSigmaRange lewis_sigma_range(double h0) {
+  const double hm = std::min(h0, 1.0 / h0);
+  return {3.0 * pi / 32.0 * (2.0 - hm), pi / 32.0 * (10.0 + h0 + 1.0 / h0)};
+}
+
+LewisForm fit_lewis_form(double breadth, double draft, double sigma) {
+  if (!(breadth > 0.0) || !(draft > 0.0) || !(sigma > 0.0) || !std::isfinite(breadth) || !std::isfinite(draft) ||
+      !std::isfinite(sigma))
+    throw Error(fmt::format("Lewis form needs B > 0, T > 0, sigma > 0 (got B = {}, T = {}, sigma = {})", breadth,
+                            draft, sigma));
+  const double h0 = breadth / (2.0 * draft);
+  const LewisSigmaRange range = lewis_sigma_range(h0);
+  // Nearest valid form: same B and T, sigma moved 1% of the range's width
+  // inside it. Right at a bound the contour has a cusp and the multipole series
+  // converges ever more slowly; 1% keeps the cusp's dQ/dvarsigma zero clearly
+  // inside the body while changing the area by at most ~1%.
+  const double margin = 0.01 * (range.max - range.min);
+  double s = sigma;
+  std::string reason;
+  if (sigma <= range.min + margin) {
+    s = range.min + margin;
+    reason = fmt::format(
+        "Lewis form: sigma = {:.4f} is below the least area coefficient {:.4f} of a conformal Lewis form with "
+        "H0 = B/2T = {:.4f} (Journee & Massie eq. 7.95; a3 >= (1 - |a1|)/3: re-entrant contour); using sigma = {:.4f}",
+        sigma, range.min, h0, s);
+  } else if (sigma >= range.max - margin) {
+    s = range.max - margin;
+    reason = fmt::format(
+        "Lewis form: sigma = {:.4f} is above the largest area coefficient {:.4f} of a conformal Lewis form with "
+        "H0 = B/2T = {:.4f} (Journee & Massie eq. 7.95; a3 <= -1/3: no real solution / looped contour); using "
+        "sigma = {:.4f}",
+        sigma, range.max, h0, s);
+  }
+  LewisForm f = make_form(breadth, draft, s);
+  if (!reason.empty()) {
+    f.adjusted = true;
+    f.warnings.push_back(std::move(reason));
+  }
+  if (!conformal(f.a1, f.a3))  // cannot happen inside eq. 7.95's range; kept as a guard
+    throw Error(fmt::format("Lewis form: a1 = {}, a3 = {} not conformal for B = {}, T = {}, sigma = {}", f.a1, f.a3,
+                            breadth, draft, s));
+  return f;
+}
+
+LewisForm lewis_form(const Section& section) {
+  if (section.empty() || !(section.waterline_breadth > 0.0) || !(section.draft > 0.0))
+    throw Error("Lewis form: the section has no wetted breadth or draft");
+  LewisForm f = fit_lewis_form(section.waterline_breadth, section.draft, section.area_coefficient);
+  if (section.multiple_contours())
+    f.warnings.push_back(fmt::format(
+        "Lewis form: section has {} contours; fitted to their summed waterline breadth, draft and area",
+        section.contours.size()));
+  else if (!section.symmetric)
+    f.warnings.emplace_back("Lewis form: section is not symmetric; fitted to its breadth, draft and area");
+  return f;
+}
+
+LewisForm semicircle_form(double radius) {
+  if (!(radius > 0.0)) throw Error(fmt::format("semicircle needs a radius > 0, got {}", radius));
+  LewisForm f;
+  f.breadth = 2.0 * radius;
+  f.draft = radius;
+  f.area_coefficient = pi / 4.0;
+  f.half_breadth_draft_ratio = 1.0;
+  f.scale = radius;
+  return f;
+}
+
+// Infinite frequency: phi = 0 on z = 0, so only the multipoles' K~ parts
+// survive (odd powers for heave, even for sway and roll), and on |varsigma| = 1
+// the body condition becomes a Fourier series in theta:
+//  - heave: psi = -y is matched exactly by -M_s((1 + a1) varsigma^-1 - a3 varsigma^-3)
+//    (use Im varsigma^-n = -sin(n theta)); a33 = 2 rho M_s^2 int phi dy =
+//    rho pi M_s^2 ((1 + a1)^2 + 3 a3^2) / 2, i.e. C33 = ((1+a1)^2 + 3 a3^2)/(1+a1+a3)^2.
+//  - roll: r^2 = M_s^2 (1 + a1^2 + a3^2 - 2 a1 (1 + a3) cos 2theta + 2 a3 cos 4theta)
+//    is matched exactly by varsigma^-2 and varsigma^-4: phi = M_s^2 (a1 (1 + a3) sin 2theta
+//    - a3 sin 4theta); a44 = rho pi M_s^4 (a1^2 (1 + a3)^2 + 2 a3^2), and the sway force
+//    of that potential a24 = 2 rho M_s^3 int phi du gives the formula in lewis.hpp
+//    (int_0^{pi/2} sin 2m theta sin theta = (-1)^{m+1} 2m/(4m^2-1),
+//     int_0^{pi/2} sin 2m theta sin 3theta = (-1)^m 2m/(4m^2-9)).
+//  - sway: psi = -u needs the whole series: cos theta and cos 3theta on [0, pi/2] in
+//    cos 2m theta have coefficients (4/pi)(-1)^{m+1}/(4m^2-1) and (4/pi) 3(-1)^m/(4m^2-9);
+//    a22 = (16 rho M_s^2/pi) sum_m m ((1-a1)/(4m^2-1) - 3 a3/(4m^2-9))^2, and the sums
+//    telescope: sum m/(4m^2-1)^2 = 1/8, sum m/(4m^2-9)^2 = 19/216,
+//    sum m/((4m^2-1)(4m^2-9)) = -1/24.
+SectionCoefficients lewis_infinite_frequency(const LewisForm& f, const Environment& env) {
+  const double rho = env.rho, Ms = f.scale, a1 = f.a1, a3 = f.a3;
+  SectionCoefficients c;
+  c.omega = std::numeric_limits<double>::infinity();
+  c.a33 = 0.5 * rho * pi * Ms * Ms * ((1.0 + a1) * (1.0 + a1) + 3.0 * a3 * a3);
+  const double b = 1.0 - a1;
+  c.a22 = 2.0 * rho * Ms * Ms / pi * (b * b + 2.0 * b * a3 + 19.0 / 3.0 * a3 * a3);
+  c.a44 = rho * pi * std::pow(Ms, 4) * (a1 * a1 * (1.0 + a3) * (1.0 + a3) + 2.0 * a3 * a3);
+  const double p1 = a1 * (1.0 + a3), p2 = -a3;
+  // int phi dz / M_s^3 with phi = p1 sin 2theta + p2 sin 4theta and
+  // dz/dtheta = M_s((1 - a1) sin theta + 3 a3 sin 3theta).
+  const double phi_dz = p1 * (b * 2.0 / 3.0 + 3.0 * a3 * 2.0 / 5.0) + p2 * (b * (-4.0 / 15.0) + 3.0 * a3 * 4.0 / 7.0);
+  c.a24 = -2.0 * rho * std::pow(Ms, 3) * phi_dz;
+  return c;
+}
+
+LewisRadiation solve_ursell_tasai(const LewisForm& form, double omega, const Environment& env,
+                                  const UrsellTasaiOptions& options) {
+  return solve_state(form, omega, env, options).radiation;
+}
+
+std::unique_ptr<SectionSolution> LewisSectionModel::solve(const LewisForm& form, double omega,
+                                                          const Environment& env) const {
+  return std::make_unique<LewisSolution>(form, solve_state(form, omega, env, options_), env);
+}
+
+std::unique_ptr<SectionSolution> LewisSectionModel::solve(const Section& section, double omega,
+                                                          const Environment& env) const {
+  return solve(lewis_form(section), omega, env);
+}
+
+SectionCoefficients LewisSectionModel::infinite_frequency(const Section& section, const Environment& env) const {
+  return lewis_infinite_frequency(lewis_form(section), env);
+}
+
+}  // namespace seastrip
