@@ -156,6 +156,24 @@ TEST(BargeHeave, ResponseAmplitudeAndPhaseByHand) {
   EXPECT_DOUBLE_EQ(r.heave.damping_ratio, 0.1);
 }
 
+TEST(BargeHeave, TotalTimeHistoryFromAResponse) {
+  // z(t) = z_h + z_p from the response's own oscillator and force: starts at
+  // the given state and settles on Re{Z e^{i w_e t}} (seed §3.3.1).
+  const Barge b = half_circle_barge();
+  RegularWave w;
+  w.amplitude = 1.0;
+  w.omega = 0.6;
+  w.heading = pi;
+  const BargeResponse r = b.respond(w, DampingSpec::ratio(0.1), DampingSpec::ratio(0.05));
+  const Oscillator o = r.heave.oscillator();
+  const double we = r.heave.encounter_frequency;
+  EXPECT_NEAR(o.time_history(0.0, 0.4, -0.1, we, r.heave.force).total(), 0.4, 1e-14);
+  // zeta w_n t = 0.1 * 0.882 * 400 = 35: transient gone.
+  const double t = 400.0;
+  EXPECT_NEAR(o.time_history(t, 0.4, -0.1, we, r.heave.force).total(),
+              (r.heave.motion * std::polar(1.0, we * t)).real(), 1e-12);
+}
+
 TEST(BargeHeave, EncounterFrequencyFromTheWaveModule) {
   // Head seas, U = 5 m/s, w = 0.5: k = 0.025, w_e = 0.5 + 0.025 * 5 = 0.625 (eq. 3.29).
   const Barge b = half_circle_barge();
