@@ -4,3 +4,4 @@ seastrip_test(test_closefit_green SOURCES test_closefit_green.cpp LINK seastrip_
 # Lewis forms and Ursell-Tasai (lewis.cpp), half-circle (half_circle.cpp).
 seastrip_test(test_lewis_form SOURCES test_lewis_form.cpp LINK seastrip_section VALIDATION)
 seastrip_test(test_lewis_radiation SOURCES test_lewis_radiation.cpp LINK seastrip_section VALIDATION)
+seastrip_test(test_half_circle SOURCES test_half_circle.cpp LINK seastrip_section)

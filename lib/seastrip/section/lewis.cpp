@@ -5,6 +5,7 @@
 #include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <numbers>
 
 #include "seastrip/core/error.hpp"
@@ -338,9 +339,16 @@ State solve_state(const LewisForm& f, double omega, const Environment& env, cons
 // on the contour nodes, from which the wave force of any heading follows.
 class LewisSolution final : public SectionSolution {
  public:
-  LewisSolution(const LewisForm& form, State state, const Environment& env) : env_(env), form_(form) {
+  LewisSolution(const LewisForm& form, State state, const Environment& env) : env_(env) {
     const double Ms = form.scale;
     coefficients_ = state.radiation.coefficients;
+    warnings_ = form.warnings;
+    if (!state.radiation.converged)
+      warnings_.push_back(fmt::format(
+          "Ursell-Tasai: multipole series not converged at omega = {:.4g} rad/s (K M_s = {:.3g}) with {} multipoles; "
+          "last relative change {:.2g}",
+          coefficients_.omega, coefficients_.omega * coefficients_.omega / env.g * Ms, state.radiation.multipoles,
+          state.radiation.last_change));
     nodes_.reserve(state.nodes.size());
     for (std::size_t i = 0; i < state.nodes.size(); ++i) {
       const Node& n = state.nodes[i];
@@ -359,6 +367,7 @@ class LewisSolution final : public SectionSolution {
   }
 
   const SectionCoefficients& coefficients() const override { return coefficients_; }
+  std::vector<std::string> warnings() const override { return warnings_; }
 
   // Froude-Krylov: F_j = -int p n_j ds with the incident pressure
   // p = rho g e^{kz} e^{-i k y sin(beta)} per unit amplitude, over both halves of
@@ -404,8 +413,8 @@ class LewisSolution final : public SectionSolution {
     cd phi2, phi3, phi4;               // unit-velocity potentials [m^2/s per m/s, m^3/s per rad/s]
   };
   Environment env_;
-  LewisForm form_;
   SectionCoefficients coefficients_;
+  std::vector<std::string> warnings_;
   std::vector<NodeData> nodes_;
 };
 

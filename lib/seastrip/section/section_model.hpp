@@ -15,6 +15,7 @@
 #include <complex>
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -56,6 +57,9 @@ class SectionSolution {
   virtual const SectionCoefficients& coefficients() const = 0;
   // Wave force for the wave direction beta [rad] (DESIGN.md convention).
   virtual SectionWaveForce wave_force(double heading_rad) const = 0;
+  // Warnings as data (e.g. a Lewis form fitted with a moved sigma, a series that
+  // did not converge); the caller adds which strip it was. Empty by default.
+  virtual std::vector<std::string> warnings() const { return {}; }
 };
 
 class SectionModel {
