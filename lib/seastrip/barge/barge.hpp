@@ -171,7 +171,8 @@ class Barge {
   double heave_stiffness() const noexcept;      // rho g B L                  (seed eq. 3.42)
   double heave_natural_period() const noexcept; // 2 pi sqrt(D (1 + a_z/M) / g) (seed eq. 3.62)
   // Exciting force per unit wave amplitude [N/m] at wave frequency w and
-  // heading beta (see barge.cpp for the derivation). Real: the box is
+  // heading beta (see barge.cpp for the derivation); the Morison diffraction
+  // term uses the a_z^2D of the chosen added-mass model. Real: the box is
   // symmetric about the origin, so the force is in phase with (or, negative,
   // opposite to) the crest there.
   std::complex<double> heave_exciting_force(double omega, double heading) const;
