@@ -34,5 +34,6 @@ void add_hydrostatics_command(CLI::App& app);
 void add_sections_command(CLI::App& app);
 void add_barge_command(CLI::App& app);
 void add_section_command(CLI::App& app);
+void add_hull_command(CLI::App& app);
 
 }  // namespace seastrip::cli

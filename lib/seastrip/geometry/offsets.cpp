@@ -172,6 +172,10 @@ TriangleMesh loft(const OffsetTable& table) {
       zip(a, b, false, [&](const Point2& p, const Point2& q, const Point2& r, bool q_on_a) {
         // (p, q, r) runs a_i -> (a_i+1 | b_j+1) -> b_j: up the station, then aft,
         // which seen from port is counter-clockwise. Mirrored, it reverses.
+        // A triangle lying in the centreplane (a pointed end or keel meeting
+        // y = 0 over several points) would appear twice, once per side, with
+        // opposite normals: the two cancel, so neither is made.
+        if (p.x() == 0.0 && q.x() == 0.0 && r.x() == 0.0) return;
         const double xq = q_on_a ? xa : xb;
         const double xr = xb;
         mb.triangles.emplace_back(mb.add(xa, p), mb.add(xq, q), mb.add(xr, r));

@@ -1,0 +1,147 @@
+// seastrip hydrostatics CASE / seastrip sections CASE: the geometry of a case.
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+#include <numbers>
+
+#include "commands.hpp"
+#include "seastrip/io/hull_files.hpp"
+#include "seastrip/io/json.hpp"
+#include "seastrip/io/svg.hpp"
+#include "seastrip/io/text_table.hpp"
+#include "seastrip/io/atomic_file.hpp"
+
+namespace seastrip::cli {
+namespace {
+
+// The strip route's difference from the mesh route, relative; where both are
+// zero to within `negligible` (a position on a symmetric hull, a coupling
+// term), the relative figure means nothing and is not shown.
+std::string relative_difference(double mesh, double strips, double negligible) {
+  const double scale = std::max(std::abs(mesh), std::abs(strips));
+  if (scale <= negligible) return "-";
+  return fmt::format("{:+.3f}%", 100.0 * (strips - mesh) / scale);
+}
+
+// Prints -0 as 0.
+double clean(double v, double negligible) { return std::abs(v) <= negligible ? 0.0 : v; }
+
+std::string hydrostatics_text(const io::PreparedCase& pc) {
+  const Hydrostatics& m = pc.from_mesh;
+  const Hydrostatics& s = pc.from_strips;
+  std::string out = fmt::format(
+      "{}: hydrostatics at draft {:.4g} m, trim {:.3g} deg\n"
+      "hull {} ({} triangles, {}), {:.4g} x {:.4g} x {:.4g} m overall\n\n",
+      pc.case_file.name, pc.case_file.loading.draft, pc.case_file.loading.trim * 180.0 / std::numbers::pi, pc.hull.source,
+      pc.hull.mesh.triangle_count(), pc.hull.report.closed() ? "closed" : "open above the waterline",
+      pc.floating.length_overall, pc.floating.breadth_overall, pc.floating.depth);
+  io::TextTable t({"quantity", "mesh (exact)", fmt::format("strips ({})", pc.strips.size()), "difference"});
+  // What counts as zero: 1e-9 of the hull's length for lengths, of C33 L^2 for stiffness.
+  const double length_scale = 1e-9 * std::max(pc.floating.length_overall, 1e-3);
+  const double stiffness_scale = 1e-9 * m.stiffness(2, 2) * std::max(1.0, pc.floating.length_overall * pc.floating.length_overall);
+  auto row = [&](const char* name, double a, double b, bool stiffness = false) {
+    const double zero = stiffness ? stiffness_scale : length_scale;
+    const char* fmt_spec = stiffness ? "{:.5e}" : "{:.6g}";
+    t.add_row({name, fmt::format(fmt::runtime(fmt_spec), clean(a, zero)), fmt::format(fmt::runtime(fmt_spec), clean(b, zero)),
+               relative_difference(a, b, zero)});
+  };
+  row("volume [m3]", m.volume, s.volume);
+  row("displacement [t]", m.displacement_mass / 1000, s.displacement_mass / 1000);
+  row("LCB [m]", m.lcb, s.lcb);
+  row("KB [m]", m.kb, s.kb);
+  row("waterplane area [m2]", m.waterplane_area, s.waterplane_area);
+  row("LCF [m]", m.lcf, s.lcf);
+  row("BMt [m]", m.bmt, s.bmt);
+  row("BMl [m]", m.bml, s.bml);
+  row("KG [m]", m.kg, s.kg);
+  row("GMt [m]", m.gmt, s.gmt);
+  row("GMl [m]", m.gml, s.gml);
+  row("C33 [N/m]", m.stiffness(2, 2), s.stiffness(2, 2), true);
+  row("C44 [N m/rad]", m.stiffness(3, 3), s.stiffness(3, 3), true);
+  row("C55 [N m/rad]", m.stiffness(4, 4), s.stiffness(4, 4), true);
+  row("C35 [N/rad]", m.stiffness(2, 4), s.stiffness(2, 4), true);
+  out += t.str();
+  out += fmt::format("\nG at x = {:.4g}, y = {:.4g}, z = {:.4g} m (body frame: origin on the waterline at mid-length)\n",
+                     clean(m.centre_of_gravity.x(), length_scale), m.centre_of_gravity.y(), m.centre_of_gravity.z());
+  out += "\nhydrostatic stiffness about G (mesh), N/m, N/rad, N m/rad:\n";
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) out += fmt::format("{:>13.5e}", clean(m.stiffness(i, j), stiffness_scale));
+    out += '\n';
+  }
+  return out;
+}
+
+std::string sections_text(const io::PreparedCase& pc) {
+  io::TextTable t({"strip", "x [m]", "dx [m]", "B [m]", "T [m]", "A [m2]", "sigma", "B/T", "contours", "symmetric"});
+  int i = 0;
+  for (const Strip& s : pc.strips) {
+    const Section& c = s.section;
+    t.add_row({std::to_string(++i), fmt::format("{:.4g}", s.x), fmt::format("{:.4g}", s.length),
+               fmt::format("{:.4g}", c.waterline_breadth), fmt::format("{:.4g}", c.draft), fmt::format("{:.4g}", c.area),
+               fmt::format("{:.4f}", c.area_coefficient),
+               c.draft > 0 ? fmt::format("{:.3g}", c.waterline_breadth / c.draft) : "-",
+               c.empty() ? "empty" : std::to_string(c.contours.size()), c.symmetric ? "yes" : "no"});
+  }
+  return fmt::format("{}: {} strips over the immersed length\n\n", pc.case_file.name, pc.strips.size()) + t.str();
+}
+
+std::string sections_csv(const io::PreparedCase& pc) {
+  io::TextTable t({"x", "dx", "waterline_breadth", "draft", "area", "area_coefficient", "centroid_y", "centroid_z",
+                   "contours", "symmetric"});
+  for (const Strip& s : pc.strips) {
+    const Section& c = s.section;
+    t.add_row({fmt::format("{}", s.x), fmt::format("{}", s.length), fmt::format("{}", c.waterline_breadth),
+               fmt::format("{}", c.draft), fmt::format("{}", c.area), fmt::format("{}", c.area_coefficient),
+               fmt::format("{}", c.centroid.x()), fmt::format("{}", c.centroid.y()), std::to_string(c.contours.size()),
+               c.symmetric ? "1" : "0"});
+  }
+  return t.csv();
+}
+
+}  // namespace
+
+void add_hydrostatics_command(CLI::App& app) {
+  struct Options {
+    std::string case_path;
+    OutputOptions output;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("hydrostatics", "Hydrostatics of a case, from the mesh and from the strips");
+  cmd->add_option("case", opt->case_path, "Case file (YAML)")->required();
+  add_output_options(*cmd, opt->output);
+  cmd->callback([opt] {
+    const io::PreparedCase pc = io::prepare_case(io::read_case_file(opt->case_path));
+    warn(pc.warnings);
+    emit(opt->output, opt->output.format == Format::json ? to_text(io::hydrostatics_json(pc)) : hydrostatics_text(pc));
+  });
+}
+
+void add_sections_command(CLI::App& app) {
+  struct Options {
+    std::string case_path;
+    std::string plot;
+    OutputOptions output;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("sections", "The strips a case is sliced into, and its body plan");
+  cmd->add_option("case", opt->case_path, "Case file (YAML)")->required();
+  cmd->add_option("--plot", opt->plot, "Draw the body plan into this SVG file");
+  add_output_options(*cmd, opt->output, true);
+  cmd->callback([opt] {
+    const io::PreparedCase pc = io::prepare_case(io::read_case_file(opt->case_path));
+    warn(pc.warnings);
+    if (!opt->plot.empty()) {
+      const MeshSlicer slicer(pc.floating.mesh);
+      std::vector<io::BodyPlanStation> stations;
+      for (const Strip& s : pc.strips) stations.push_back({s.x, slicer.cut_loops(s.x)});
+      io::write_file_atomically(opt->plot, io::body_plan_svg(stations, pc.case_file.name + ": body plan"));
+    }
+    switch (opt->output.format) {
+      case Format::json: emit(opt->output, to_text(io::sections_json(pc))); break;
+      case Format::csv: emit(opt->output, sections_csv(pc)); break;
+      case Format::text: emit(opt->output, sections_text(pc)); break;
+    }
+  });
+}
+
+}  // namespace seastrip::cli

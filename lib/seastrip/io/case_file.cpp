@@ -1,0 +1,256 @@
+#include "seastrip/io/case_file.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <yaml-cpp/yaml.h>
+
+#include "seastrip/core/error.hpp"
+
+namespace seastrip::io {
+namespace {
+
+// Reads one YAML tree with the file name and dotted field path at hand for
+// every message.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
+    const YAML::Mark m = node.Mark();
+    const std::string where = m.line >= 0 ? fmt::format("line {}", m.line + 1) : std::string();
+    throw InputError(source_, where, field.empty() ? message : fmt::format("{}: {}", field, message));
+  }
+
+  // Rejects keys not in `known`, naming the known ones.
+  void check_keys(const YAML::Node& map, const std::string& field, std::initializer_list<const char*> known) const {
+    if (!map.IsMap()) fail(map, field, "expected a mapping of keys");
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      bool ok = false;
+      for (const char* k : known) ok |= key == k;
+      if (!ok) {
+        std::vector<std::string> names(known.begin(), known.end());
+        fail(kv.first, field.empty() ? key : field + "." + key,
+             fmt::format("unknown key '{}'; known keys{}: {}", key, field.empty() ? "" : " in '" + field + "'",
+                         fmt::join(names, ", ")));
+      }
+    }
+  }
+
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a number");
+    double v = 0.0;
+    try {
+      v = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(node, field, fmt::format("expected a number, got '{}'", node.Scalar()));
+    }
+    if (!std::isfinite(v)) fail(node, field, fmt::format("expected a finite number, got '{}'", node.Scalar()));
+    return v;
+  }
+
+  double positive(const YAML::Node& node, const std::string& field) const {
+    const double v = number(node, field);
+    if (!(v > 0.0)) fail(node, field, fmt::format("expected a positive number, got {}", v));
+    return v;
+  }
+
+  double non_negative(const YAML::Node& node, const std::string& field) const {
+    const double v = number(node, field);
+    if (v < 0.0) fail(node, field, fmt::format("expected a number >= 0, got {}", v));
+    return v;
+  }
+
+  int integer(const YAML::Node& node, const std::string& field, int min) const {
+    const double v = number(node, field);
+    if (v != std::floor(v) || v < min || v > 1e7)
+      fail(node, field, fmt::format("expected a whole number >= {}, got '{}'", min, node.Scalar()));
+    return static_cast<int>(v);
+  }
+
+  std::string text(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a text value");
+    return node.Scalar();
+  }
+
+  std::string choice(const YAML::Node& node, const std::string& field, std::initializer_list<const char*> options) const {
+    const std::string v = text(node, field);
+    for (const char* o : options)
+      if (v == o) return v;
+    std::vector<std::string> names(options.begin(), options.end());
+    fail(node, field, fmt::format("expected one of {}, got '{}'", fmt::join(names, ", "), v));
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, const std::string& field) const {
+    if (node.IsScalar()) return {number(node, field)};
+    if (!node.IsSequence()) fail(node, field, "expected a number or a list of numbers");
+    std::vector<double> out;
+    for (std::size_t i = 0; i < node.size(); ++i) out.push_back(number(node[i], fmt::format("{}[{}]", field, i)));
+    return out;
+  }
+
+ private:
+  std::string source_;
+};
+
+std::vector<double> frequency_list(const Reader& r, const YAML::Node& node, const std::string& field) {
+  std::vector<double> omega;
+  if (node.IsMap()) {
+    r.check_keys(node, field, {"from", "to", "count"});
+    for (const char* k : {"from", "to", "count"})
+      if (!node[k]) r.fail(node, field, fmt::format("missing '{}' (a grid is {{from, to, count}})", k));
+    const double from = r.positive(node["from"], field + ".from");
+    const double to = r.positive(node["to"], field + ".to");
+    const int count = r.integer(node["count"], field + ".count", 1);
+    if (count > 1 && !(to > from)) r.fail(node["to"], field + ".to", fmt::format("must exceed from = {}", from));
+    for (int i = 0; i < count; ++i) omega.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
+  } else {
+    omega = r.numbers(node, field);
+    for (std::size_t i = 0; i < omega.size(); ++i) {
+      if (!(omega[i] > 0.0)) r.fail(node, fmt::format("{}[{}]", field, i), "frequencies must be positive");
+      if (i > 0 && !(omega[i] > omega[i - 1])) r.fail(node, field, "frequencies must increase");
+    }
+  }
+  if (omega.empty()) r.fail(node, field, "no frequencies given");
+  return omega;
+}
+
+}  // namespace
+
+CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source) {
+  const Reader r(source.string());
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source.string(), fmt::format("line {}", e.mark.line + 1), "not valid YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError(source.string(), "", "the case file is empty");
+  r.check_keys(root, "", {"name", "hull", "loading", "environment", "analysis", "points"});
+
+  CaseFile c;
+  c.path = source;
+  const std::filesystem::path dir = source.has_parent_path() ? source.parent_path() : std::filesystem::path(".");
+  c.name = root["name"] ? r.text(root["name"], "name") : source.stem().string();
+
+  // hull
+  const YAML::Node hull = root["hull"];
+  if (!hull) r.fail(root, "hull", "missing: give hull.mesh (a mesh file) or hull.offsets (an offset table)");
+  r.check_keys(hull, "hull", {"mesh", "offsets", "offsets_format", "scale", "origin_x"});
+  if (static_cast<bool>(hull["mesh"]) == static_cast<bool>(hull["offsets"]))
+    r.fail(hull, "hull", "give exactly one of 'mesh' and 'offsets'");
+  if (hull["mesh"]) c.hull.mesh = dir / r.text(hull["mesh"], "hull.mesh");
+  if (hull["offsets"]) c.hull.offsets = dir / r.text(hull["offsets"], "hull.offsets");
+  if (hull["offsets_format"])
+    c.hull.offsets_format = r.choice(hull["offsets_format"], "hull.offsets_format", {"seastrip", "pdstrip"}) == "pdstrip"
+                                ? OffsetFormat::pdstrip
+                                : OffsetFormat::seastrip;
+  if (hull["scale"]) c.hull.scale = r.positive(hull["scale"], "hull.scale");
+  if (hull["origin_x"]) c.hull.origin_x = r.number(hull["origin_x"], "hull.origin_x");
+
+  // loading
+  const YAML::Node loading = root["loading"];
+  if (!loading) r.fail(root, "loading", "missing: give at least loading.draft and loading.kg");
+  r.check_keys(loading, "loading", {"draft", "trim_deg", "kg", "lcg", "mass", "gyration"});
+  if (!loading["draft"]) r.fail(loading, "loading.draft", "missing (m, calm waterline above the lowest point of the hull)");
+  if (!loading["kg"]) r.fail(loading, "loading.kg", "missing (m, centre of gravity above the lowest point of the hull)");
+  c.loading.draft = r.positive(loading["draft"], "loading.draft");
+  c.loading.kg = r.number(loading["kg"], "loading.kg");
+  if (loading["trim_deg"]) {
+    const double trim = r.number(loading["trim_deg"], "loading.trim_deg");
+    if (std::abs(trim) >= 20.0) r.fail(loading["trim_deg"], "loading.trim_deg", "expected a small angle, |trim| < 20 deg");
+    c.loading.trim = trim * std::numbers::pi / 180.0;
+  }
+  if (loading["lcg"]) c.loading.lcg = r.number(loading["lcg"], "loading.lcg");
+  if (loading["mass"]) c.loading.mass = r.positive(loading["mass"], "loading.mass");
+  if (loading["gyration"]) {
+    const YAML::Node g = loading["gyration"];
+    r.check_keys(g, "loading.gyration", {"roll", "pitch", "yaw"});
+    if (g["roll"]) c.loading.gyration.roll = r.positive(g["roll"], "loading.gyration.roll");
+    if (g["pitch"]) c.loading.gyration.pitch = r.positive(g["pitch"], "loading.gyration.pitch");
+    if (g["yaw"]) c.loading.gyration.yaw = r.positive(g["yaw"], "loading.gyration.yaw");
+  }
+
+  // environment
+  if (const YAML::Node env = root["environment"]) {
+    r.check_keys(env, "environment", {"rho", "g", "depth"});
+    if (env["rho"]) c.environment.rho = r.positive(env["rho"], "environment.rho");
+    if (env["g"]) c.environment.g = r.positive(env["g"], "environment.g");
+    if (env["depth"]) {
+      const YAML::Node d = env["depth"];
+      if (d.IsScalar() && d.Scalar() == "deep")
+        c.environment.depth = std::numeric_limits<double>::infinity();
+      else
+        c.environment.depth = r.positive(d, "environment.depth");
+    }
+  }
+
+  // analysis
+  if (const YAML::Node a = root["analysis"]) {
+    r.check_keys(a, "analysis",
+                 {"method", "strips", "strip_spacing", "omega", "headings_deg", "speeds", "roll_damping"});
+    if (a["method"]) c.analysis.method = r.choice(a["method"], "analysis.method", {"halfcircle", "lewis", "closefit"});
+    if (a["strips"]) c.analysis.strips.count = r.integer(a["strips"], "analysis.strips", 1);
+    if (a["strip_spacing"])
+      c.analysis.strips.spacing = r.choice(a["strip_spacing"], "analysis.strip_spacing", {"uniform", "cosine"}) == "cosine"
+                                      ? StripSpacing::cosine
+                                      : StripSpacing::uniform;
+    if (a["omega"]) c.analysis.omega = frequency_list(r, a["omega"], "analysis.omega");
+    if (a["headings_deg"]) c.analysis.headings_deg = r.numbers(a["headings_deg"], "analysis.headings_deg");
+    if (a["speeds"]) {
+      c.analysis.speeds = r.numbers(a["speeds"], "analysis.speeds");
+      for (double u : c.analysis.speeds)
+        if (u < 0.0) r.fail(a["speeds"], "analysis.speeds", "speeds must be >= 0 (use the heading for direction)");
+    }
+    if (a["roll_damping"]) {
+      const YAML::Node rd = a["roll_damping"];
+      r.check_keys(rd, "analysis.roll_damping", {"critical_fraction"});
+      if (rd["critical_fraction"]) {
+        const double f = r.non_negative(rd["critical_fraction"], "analysis.roll_damping.critical_fraction");
+        if (f >= 1.0)
+          r.fail(rd["critical_fraction"], "analysis.roll_damping.critical_fraction", "expected a fraction below 1");
+        c.analysis.roll_damping_critical_fraction = f;
+      }
+    }
+  }
+  if (c.analysis.omega.empty())
+    for (int i = 0; i < 60; ++i) c.analysis.omega.push_back(0.2 + 1.8 * i / 59.0);
+
+  // points
+  if (const YAML::Node pts = root["points"]) {
+    if (!pts.IsSequence()) r.fail(pts, "points", "expected a list of {name, x, y, z}");
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const std::string field = fmt::format("points[{}]", i);
+      const YAML::Node p = pts[i];
+      r.check_keys(p, field, {"name", "x", "y", "z"});
+      MotionPoint mp;
+      mp.name = p["name"] ? r.text(p["name"], field + ".name") : fmt::format("point {}", i + 1);
+      for (int k = 0; k < 3; ++k) {
+        const char* key = k == 0 ? "x" : k == 1 ? "y" : "z";
+        if (!p[key]) r.fail(p, field + "." + key, "missing (m, body frame)");
+        mp.position[k] = r.number(p[key], field + "." + key);
+      }
+      c.points.push_back(mp);
+    }
+  }
+  return c;
+}
+
+CaseFile read_case_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::error_code ec;
+    throw InputError(path.string(), "",
+                     std::filesystem::exists(path, ec) ? "cannot read the case file" : "no such case file");
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_case(buffer.str(), path);
+}
+
+}  // namespace seastrip::io

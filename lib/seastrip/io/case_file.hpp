@@ -1,0 +1,57 @@
+#pragma once
+// Case files (YAML), per the interface contract in DESIGN.md. Every key is
+// checked: an unknown key, a value of the wrong type or out of range is an
+// InputError naming the file, the line and the field, and listing what is
+// accepted there.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seastrip/core/environment.hpp"
+#include "seastrip/geometry/hull.hpp"
+#include "seastrip/geometry/slicer.hpp"
+
+namespace seastrip::io {
+
+enum class OffsetFormat { seastrip, pdstrip };
+
+struct HullSource {
+  std::filesystem::path mesh;     // any format assimp reads; or
+  std::filesystem::path offsets;  // an offset table
+  OffsetFormat offsets_format = OffsetFormat::seastrip;
+  double scale = 1.0;             // multiplies the file's coordinates into metres (0.001 for mm, 0.3048 for ft)
+  std::optional<double> origin_x; // hull-frame x of the body origin [m]; default mid-length
+};
+
+struct AnalysisOptions {
+  std::string method = "closefit";  // halfcircle | lewis | closefit
+  StripLayout strips;
+  std::vector<double> omega;         // [rad/s]
+  std::vector<double> headings_deg{180.0};
+  std::vector<double> speeds{0.0};   // [m/s]
+  double roll_damping_critical_fraction = 0.0;
+};
+
+// A point on the ship whose motions are wanted (cargo, crane tip...), body frame.
+struct MotionPoint {
+  std::string name;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+struct CaseFile {
+  std::filesystem::path path;  // the case file itself
+  std::string name;
+  HullSource hull;
+  LoadingCondition loading;
+  Environment environment;
+  AnalysisOptions analysis;
+  std::vector<MotionPoint> points;
+};
+
+CaseFile read_case_file(const std::filesystem::path& path);
+// The same from text (for tests); `source` names it in messages.
+CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source);
+
+}  // namespace seastrip::io

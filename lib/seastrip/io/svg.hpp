@@ -1,0 +1,53 @@
+#pragma once
+// A small SVG writer for seastrip's pictures: a canvas in data coordinates,
+// and the drawings built on it (body plan now; coefficient and RAO plots
+// later). Self-contained SVG 1.1, no scripts, no external resources.
+
+#include <string>
+#include <vector>
+
+#include "seastrip/geometry/section.hpp"
+
+namespace seastrip::io {
+
+struct SvgStyle {
+  std::string stroke = "#1f3b73";
+  double width = 1.0;     // px
+  std::string fill = "none";
+  std::string dash;       // e.g. "4 3"
+};
+
+// Maps a data rectangle onto a pixel area with equal or independent scales.
+class SvgCanvas {
+ public:
+  SvgCanvas(double width_px, double height_px, double x_min, double x_max, double y_min, double y_max,
+            bool equal_scale, double margin_px = 40.0);
+
+  void polyline(const std::vector<Point2>& points, const SvgStyle& style);
+  void line(Point2 a, Point2 b, const SvgStyle& style);
+  void text(Point2 at, const std::string& label, double size_px = 12.0, const std::string& anchor = "middle");
+  void text_px(double x_px, double y_px, const std::string& label, double size_px = 12.0,
+               const std::string& anchor = "middle");
+  std::string str() const;
+
+ private:
+  double px(double x) const;
+  double py(double y) const;
+  double w_, h_, x0_, y0_, sx_, sy_, margin_;
+  std::string body_;
+};
+
+// Escapes &, <, > and quotes for text in SVG/XML.
+std::string xml_escape(const std::string& s);
+
+struct BodyPlanStation {
+  double x = 0.0;                       // body frame [m]
+  std::vector<WettedContour> loops;     // full cut loops (above and below water), (y, z) body frame
+};
+
+// The body plan as naval architects draw it: aft stations (x < 0) as their
+// starboard halves on the left, forward stations as their port halves on the
+// right, the waterline dashed, the centreline thin.
+std::string body_plan_svg(const std::vector<BodyPlanStation>& stations, const std::string& title);
+
+}  // namespace seastrip::io
