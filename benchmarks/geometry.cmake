@@ -1,0 +1,1 @@
+seastrip_benchmark(bench_slicing SOURCES bench_slicing.cpp LINK seastrip_geometry)
