@@ -133,33 +133,45 @@ WaveTerms wave_terms(double K, const Node& n) {
   return {pi * std::exp(-K * Q), std::conj(F)};
 }
 
-// Least-squares fit of one symmetry class. Columns: the (complex-combined) wave
-// term, then for the antisymmetric class a constant stream function, then the
-// multipoles. Returns the coefficients for each right-hand side.
-struct Fit {
-  Eigen::MatrixXcd coef;  // (columns) x (rhs)
-};
-
-Eigen::MatrixXcd least_squares(const Eigen::MatrixXcd& stream, const Eigen::MatrixXd& rhs, Eigen::Index cols) {
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXcd> qr(stream.leftCols(cols));
-  return qr.solve(rhs.cast<cd>());
-}
-
-struct Integrals {
-  cd du, dy, dr;  // int phi du, int phi dy, int phi d(r^2/2) over the port half (dimensionless)
-};
-
-Integrals integrate(const std::vector<Node>& nodes, const Eigen::VectorXcd& phi) {
-  Integrals s;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const Node& n = nodes[i];
-    const cd p = phi(static_cast<Eigen::Index>(i)) * n.weight;
-    s.du += p * n.du;
-    s.dy += p * n.dy;
-    s.dr += p * (n.u * n.du + n.y * n.dy);
+// Least-squares fit of one symmetry class, min || C a + Psi_k p - b || over the
+// complex wave strength C and multipole strengths p, with the real stream-function
+// columns Psi (constant and multipoles), one complex wave column a and real
+// right-hand sides b. One unpivoted Householder QR of all of Psi serves every
+// truncation k: Psi_k = Q_k R_k with R_k the leading block, so projecting out
+// Psi_k costs O(k) per vector and C = (P a)^H (P b) / |P a|^2, p = R_k^-1 Q_k^T (b - a C).
+// (The multipole columns are near-orthogonal trigonometric functions on the
+// contour, so no pivoting is needed.) Real arithmetic throughout: the complex
+// unknowns come only from the one complex column.
+class ClassFit {
+ public:
+  ClassFit(const Eigen::MatrixXd& psi, const Eigen::VectorXcd& wave, const Eigen::MatrixXd& rhs) : qr_(psi) {
+    const auto q = qr_.householderQ().transpose();
+    wave_re_ = q * wave.real();
+    wave_im_ = q * wave.imag();
+    rhs_ = q * rhs;
+    wave_norm2_ = wave.squaredNorm();
+    wave_dot_rhs_ = wave.adjoint() * rhs.cast<cd>();
   }
-  return s;
-}
+
+  // Solution with the first k columns of Psi for right-hand side j.
+  void solve(Eigen::Index k, Eigen::Index j, cd& C, Eigen::VectorXcd& p) const {
+    const Eigen::VectorXd ar = wave_re_.head(k), ai = wave_im_.head(k), b = rhs_.col(j).head(k);
+    const cd at_b(ar.dot(b), -ai.dot(b));  // (Q_k^T a)^H (Q_k^T b)
+    const double at_norm2 = ar.squaredNorm() + ai.squaredNorm();
+    C = (wave_dot_rhs_(j) - at_b) / (wave_norm2_ - at_norm2);
+    const auto R = qr_.matrixQR().topLeftCorner(k, k).triangularView<Eigen::Upper>();
+    const Eigen::VectorXd pr = R.solve(b - ar * C.real() + ai * C.imag());
+    const Eigen::VectorXd pi_ = R.solve(-ar * C.imag() - ai * C.real());
+    p = pr.cast<cd>() + I * pi_.cast<cd>();
+  }
+
+ private:
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr_;
+  Eigen::VectorXd wave_re_, wave_im_;
+  Eigen::MatrixXd rhs_;
+  double wave_norm2_ = 0.0;
+  Eigen::RowVectorXcd wave_dot_rhs_;
+};
 
 // Everything the solver produces at one frequency.
 struct State {
@@ -168,13 +180,20 @@ struct State {
   Eigen::VectorXcd phi2, phi3, phi4;  // dimensionless unit-velocity potentials at the nodes
 };
 
+// Strengths of one truncation.
+struct Strengths {
+  cd C2, C3, C4;
+  Eigen::VectorXcd p2, p3, p4;
+  LewisRadiation radiation;
+};
+
 State solve_state(const LewisForm& f, double omega, const Environment& env, const UrsellTasaiOptions& opt) {
   if (!(omega > 0.0) || !std::isfinite(omega)) throw Error(fmt::format("Ursell-Tasai: omega must be > 0, got {}", omega));
   if (!env.deep_water()) throw Error("Ursell-Tasai: only deep water is implemented");
   if (!(f.scale > 0.0)) throw Error("Ursell-Tasai: Lewis form has no size");
   if (!conformal(f.a1, f.a3))
     throw Error(fmt::format("Ursell-Tasai: Lewis form a1 = {}, a3 = {} is not conformal", f.a1, f.a3));
-  const int max_m = std::max(opt.max_multipoles, opt.min_multipoles);
+  const int max_m = std::max({opt.max_multipoles, opt.min_multipoles, 2});
   const int step = std::max(opt.step, 1);
 
   const std::vector<Node> nodes = make_nodes(f);
@@ -183,26 +202,27 @@ State solve_state(const LewisForm& f, double omega, const Environment& env, cons
   const double K = omega * omega / env.g * Ms;  // K~ = K M_s
   const double a1 = f.a1, a3 = f.a3;
 
-  // Potential and stream-function values of every basis function at the nodes.
-  const Eigen::Index sym_cols = 1 + max_m, anti_cols = 2 + max_m;
-  Eigen::MatrixXcd sym_phi(rows, sym_cols), sym_psi(rows, sym_cols);
-  Eigen::MatrixXcd anti_phi(rows, anti_cols), anti_psi(rows, anti_cols);
+  // Potential and stream-function values of every basis function at the nodes:
+  // symmetric class columns = multipoles 1..max_m; antisymmetric = constant, multipoles.
+  Eigen::VectorXcd sym_wave_phi(rows), sym_wave_psi(rows), anti_wave_phi(rows), anti_wave_psi(rows);
+  Eigen::MatrixXd sym_phi(rows, max_m), sym_psi(rows, max_m);
+  Eigen::MatrixXd anti_phi(rows, 1 + max_m), anti_psi(rows, 1 + max_m);
   Eigen::MatrixXd sym_rhs(rows, 1), anti_rhs(rows, 2);
+  std::vector<cd> p(static_cast<std::size_t>(2 * max_m + 5));
   for (Eigen::Index i = 0; i < rows; ++i) {
     const Node& n = nodes[static_cast<std::size_t>(i)];
     const WaveTerms wt = wave_terms(K, n);
     const cd Q(n.u, n.y);
-    sym_phi(i, 0) = wt.standing.real() + I * wt.source.real();
-    sym_psi(i, 0) = wt.standing.imag() + I * wt.source.imag();
+    sym_wave_phi(i) = wt.standing.real() + I * wt.source.real();
+    sym_wave_psi(i) = wt.standing.imag() + I * wt.source.imag();
     const cd dipole = I * (1.0 / Q + K * wt.source);
     const cd standing_dipole = I * K * wt.standing;
-    anti_phi(i, 0) = dipole.real() - I * standing_dipole.real();
-    anti_psi(i, 0) = dipole.imag() - I * standing_dipole.imag();
-    anti_phi(i, 1) = 0.0;
-    anti_psi(i, 1) = 1.0;
+    anti_wave_phi(i) = dipole.real() - I * standing_dipole.real();
+    anti_wave_psi(i) = dipole.imag() - I * standing_dipole.imag();
+    anti_phi(i, 0) = 0.0;
+    anti_psi(i, 0) = 1.0;
     // Powers varsigma^-n on |varsigma| = 1: e^{-i n theta}.
     const cd inv = std::conj(n.varsigma);
-    std::vector<cd> p(static_cast<std::size_t>(2 * max_m + 5));
     p[0] = 1.0;
     for (std::size_t k = 1; k < p.size(); ++k) p[k] = p[k - 1] * inv;
     for (int m = 1; m <= max_m; ++m) {
@@ -210,10 +230,10 @@ State solve_state(const LewisForm& f, double omega, const Environment& env, cons
       const double dm = 2.0 * m;
       const cd sym = p[m2] + K * (p[m2 - 1] / (dm - 1.0) + a1 * p[m2 + 1] / (dm + 1.0) - 3.0 * a3 * p[m2 + 3] / (dm + 3.0));
       const cd anti = I * (p[m2 + 1] + K * (p[m2] / dm + a1 * p[m2 + 2] / (dm + 2.0) - 3.0 * a3 * p[m2 + 4] / (dm + 4.0)));
-      sym_phi(i, m) = sym.real();
-      sym_psi(i, m) = sym.imag();
-      anti_phi(i, 1 + m) = anti.real();
-      anti_psi(i, 1 + m) = anti.imag();
+      sym_phi(i, m - 1) = sym.real();
+      sym_psi(i, m - 1) = sym.imag();
+      anti_phi(i, m) = anti.real();
+      anti_psi(i, m) = anti.imag();
     }
     // Body conditions on the stream function (unit velocities; see lewis.hpp):
     // heave psi = -y, sway psi = z = -u (+ const), roll psi = -r^2/2 (+ const).
@@ -221,48 +241,70 @@ State solve_state(const LewisForm& f, double omega, const Environment& env, cons
     anti_rhs(i, 0) = -n.u;
     anti_rhs(i, 1) = -0.5 * (n.u * n.u + n.y * n.y);
   }
+  const ClassFit sym_fit(sym_psi, sym_wave_psi, sym_rhs), anti_fit(anti_psi, anti_wave_psi, anti_rhs);
+
+  // The three contour integrals int phi du, int phi dy, int phi d(r^2/2) over the
+  // port half (dimensionless) are linear in the strengths: integrate each basis
+  // function once.
+  Eigen::MatrixXd weights(3, rows);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const Node& n = nodes[static_cast<std::size_t>(i)];
+    weights(0, i) = n.weight * n.du;
+    weights(1, i) = n.weight * n.dy;
+    weights(2, i) = n.weight * (n.u * n.du + n.y * n.dy);
+  }
+  const Eigen::MatrixXd sym_int = weights * sym_phi, anti_int = weights * anti_phi;
+  const Eigen::Vector3cd sym_wave_int = weights.cast<cd>() * sym_wave_phi;
+  const Eigen::Vector3cd anti_wave_int = weights.cast<cd>() * anti_wave_phi;
 
   const double rho = env.rho;
-  auto coefficients_with = [&](int m, State& out) {
-    const Eigen::MatrixXcd cs = least_squares(sym_psi, sym_rhs, 1 + m);
-    const Eigen::MatrixXcd ca = least_squares(anti_psi, anti_rhs, 2 + m);
-    out.phi3 = sym_phi.leftCols(1 + m) * cs.col(0);
-    out.phi2 = anti_phi.leftCols(2 + m) * ca.col(0);
-    out.phi4 = anti_phi.leftCols(2 + m) * ca.col(1);
-    const Integrals i2 = integrate(nodes, out.phi2), i3 = integrate(nodes, out.phi3), i4 = integrate(nodes, out.phi4);
+  auto strengths_with = [&](int m) {
+    Strengths s;
+    sym_fit.solve(m, 0, s.C3, s.p3);
+    anti_fit.solve(1 + m, 0, s.C2, s.p2);
+    anti_fit.solve(1 + m, 1, s.C4, s.p4);
+    const Eigen::Vector3cd i3 = s.C3 * sym_wave_int + sym_int.leftCols(m).cast<cd>() * s.p3;
+    const Eigen::Vector3cd i2 = s.C2 * anti_wave_int + anti_int.leftCols(1 + m).cast<cd>() * s.p2;
+    const Eigen::Vector3cd i4 = s.C4 * anti_wave_int + anti_int.leftCols(1 + m).cast<cd>() * s.p4;
     // a_ij = -rho Re int phi_j n_i ds, b_ij = rho omega Im int phi_j n_i ds over
     // the whole contour (n into the fluid); on the port half n_y ds = dz = -M_s du,
     // n_z ds = -M_s dy, n_4 ds = -d(r^2/2), and both halves contribute alike.
-    LewisRadiation r;
+    LewisRadiation& r = s.radiation;
     SectionCoefficients& c = r.coefficients;
     c.omega = omega;
     const double M2 = Ms * Ms, M3 = M2 * Ms, M4 = M2 * M2;
-    c.a33 = 2.0 * rho * M2 * i3.dy.real();
-    c.b33 = -2.0 * rho * omega * M2 * i3.dy.imag();
-    c.a22 = 2.0 * rho * M2 * i2.du.real();
-    c.b22 = -2.0 * rho * omega * M2 * i2.du.imag();
-    c.a44 = 2.0 * rho * M4 * i4.dr.real();
-    c.b44 = -2.0 * rho * omega * M4 * i4.dr.imag();
-    c.a24 = 2.0 * rho * M3 * i4.du.real();
-    c.b24 = -2.0 * rho * omega * M3 * i4.du.imag();
-    r.a42 = 2.0 * rho * M3 * i2.dr.real();
-    r.b42 = -2.0 * rho * omega * M3 * i2.dr.imag();
+    c.a33 = 2.0 * rho * M2 * i3(1).real();
+    c.b33 = -2.0 * rho * omega * M2 * i3(1).imag();
+    c.a22 = 2.0 * rho * M2 * i2(0).real();
+    c.b22 = -2.0 * rho * omega * M2 * i2(0).imag();
+    c.a44 = 2.0 * rho * M4 * i4(2).real();
+    c.b44 = -2.0 * rho * omega * M4 * i4(2).imag();
+    c.a24 = 2.0 * rho * M3 * i4(0).real();
+    c.b24 = -2.0 * rho * omega * M3 * i4(0).imag();
+    r.a42 = 2.0 * rho * M3 * i2(2).real();
+    r.b42 = -2.0 * rho * omega * M3 * i2(2).imag();
     // Far field: heave phi -> M_s C pi e^{Kz} e^{-iK|y|} per unit velocity, so the
     // wave per unit displacement is (omega^2/g) M_s pi |C| = K~ pi |C|; sway and
     // roll carry the dipole's extra factor pi K~.
-    r.heave_wave_ratio = K * pi * std::abs(cs(0, 0));
-    r.sway_wave_ratio = K * K * pi * std::abs(ca(0, 0));
-    r.roll_wave_ratio = Ms * K * K * pi * std::abs(ca(0, 1));
+    r.heave_wave_ratio = K * pi * std::abs(s.C3);
+    r.sway_wave_ratio = K * K * pi * std::abs(s.C2);
+    r.roll_wave_ratio = Ms * K * K * pi * std::abs(s.C4);
     r.multipoles = m;
-    out.radiation = r;
+    return s;
+  };
+  auto potentials = [&](const Strengths& s, State& out) {
+    const auto m = static_cast<Eigen::Index>(s.p3.size());
+    out.phi3 = s.C3 * sym_wave_phi + sym_phi.leftCols(m).cast<cd>() * s.p3;
+    out.phi2 = s.C2 * anti_wave_phi + anti_phi.leftCols(1 + m).cast<cd>() * s.p2;
+    out.phi4 = s.C4 * anti_wave_phi + anti_phi.leftCols(1 + m).cast<cd>() * s.p4;
   };
 
   // Adaptive truncation: relative change against the size of each mode's
   // coefficients (a and b/omega), with a floor of 1e-3 of the natural scale
   // rho M_s^(2,3,4) so that identically vanishing ones (a circle's roll) do not
   // stall on round-off.
-  auto change = [&](const LewisRadiation& p, const LewisRadiation& q) {
-    const SectionCoefficients &x = p.coefficients, &y = q.coefficients;
+  auto change = [&](const LewisRadiation& p0, const LewisRadiation& q0) {
+    const SectionCoefficients &x = p0.coefficients, &y = q0.coefficients;
     auto rel = [&](double a0, double b0, double a1_, double b1_, double floor) {
       const double scale = std::max({std::abs(a1_), std::abs(b1_) / omega, floor});
       return std::max(std::abs(a1_ - a0), std::abs(b1_ - b0) / omega) / scale;
@@ -278,58 +320,63 @@ State solve_state(const LewisForm& f, double omega, const Environment& env, cons
   // free-surface condition leaves terms like K r^2 log r (as for Ursell's
   // circle), so the series converges only algebraically; measured on the
   // semicircle the error falls as 1/M^2 (M multipoles; report and
-  // test_lewis_convergence.cpp). Each value is therefore Richardson-extrapolated
+  // test_lewis_radiation.cpp). Each value is therefore Richardson-extrapolated
   // from M and M/2 multipoles, E(M) = (4 v(M) - v(M/2)) / 3, which gains about
   // two orders of magnitude, and the truncation stops when E changes by less than
   // the tolerance from M - step to M.
-  std::vector<State> plain(static_cast<std::size_t>(max_m) + 1);
+  std::vector<Strengths> plain(static_cast<std::size_t>(max_m) + 1);
   std::vector<bool> have(plain.size(), false);
-  auto plain_at = [&](int mm) -> const State& {
+  auto plain_at = [&](int mm) -> const Strengths& {
     const auto idx = static_cast<std::size_t>(mm);
     if (!have[idx]) {
-      coefficients_with(mm, plain[idx]);
+      plain[idx] = strengths_with(mm);
       have[idx] = true;
     }
     return plain[idx];
   };
+  auto mix = [](double x, double y) { return (4.0 * x - y) / 3.0; };
   auto extrapolated = [&](int mm) {
-    const State& a = plain_at(mm);
-    if (!opt.extrapolate) return a;
-    const State& b = plain_at(std::max(mm / 2, 1));
-    State e;
-    auto mix = [](double x, double y) { return (4.0 * x - y) / 3.0; };
-    e.phi2 = (4.0 * a.phi2 - b.phi2) / 3.0;
-    e.phi3 = (4.0 * a.phi3 - b.phi3) / 3.0;
-    e.phi4 = (4.0 * a.phi4 - b.phi4) / 3.0;
-    LewisRadiation& r = e.radiation;
-    const LewisRadiation &p = a.radiation, &q = b.radiation;
-    r = p;
+    const LewisRadiation& p0 = plain_at(mm).radiation;
+    if (!opt.extrapolate) return p0;
+    const LewisRadiation& q0 = plain_at(std::max(mm / 2, 1)).radiation;
+    LewisRadiation r = p0;
     SectionCoefficients& c = r.coefficients;
-    const SectionCoefficients &x = p.coefficients, &y = q.coefficients;
+    const SectionCoefficients &x = p0.coefficients, &y = q0.coefficients;
     c.a22 = mix(x.a22, y.a22), c.b22 = mix(x.b22, y.b22);
     c.a33 = mix(x.a33, y.a33), c.b33 = mix(x.b33, y.b33);
     c.a44 = mix(x.a44, y.a44), c.b44 = mix(x.b44, y.b44);
     c.a24 = mix(x.a24, y.a24), c.b24 = mix(x.b24, y.b24);
-    r.a42 = mix(p.a42, q.a42), r.b42 = mix(p.b42, q.b42);
-    r.sway_wave_ratio = mix(p.sway_wave_ratio, q.sway_wave_ratio);
-    r.heave_wave_ratio = mix(p.heave_wave_ratio, q.heave_wave_ratio);
-    r.roll_wave_ratio = mix(p.roll_wave_ratio, q.roll_wave_ratio);
-    return e;
+    r.a42 = mix(p0.a42, q0.a42), r.b42 = mix(p0.b42, q0.b42);
+    r.sway_wave_ratio = mix(p0.sway_wave_ratio, q0.sway_wave_ratio);
+    r.heave_wave_ratio = mix(p0.heave_wave_ratio, q0.heave_wave_ratio);
+    r.roll_wave_ratio = mix(p0.roll_wave_ratio, q0.roll_wave_ratio);
+    return r;
   };
 
   int m = std::max(opt.min_multipoles, 2);
-  State st = extrapolated(m);
+  m = std::min(m, max_m);
+  LewisRadiation best = extrapolated(m);
   while (m < max_m) {
     const int m_next = std::min(m + step, max_m);
-    State next = extrapolated(m_next);
-    const double d = change(st.radiation, next.radiation);
-    st = std::move(next);
-    st.radiation.last_change = d;
+    LewisRadiation next = extrapolated(m_next);
+    const double d = change(best, next);
+    best = next;
+    best.last_change = d;
     m = m_next;
     if (d < opt.tolerance) {
-      st.radiation.converged = true;
+      best.converged = true;
       break;
     }
+  }
+  State st;
+  st.radiation = best;
+  potentials(plain_at(m), st);
+  if (opt.extrapolate) {
+    State half;
+    potentials(plain_at(std::max(m / 2, 1)), half);
+    st.phi2 = (4.0 * st.phi2 - half.phi2) / 3.0;
+    st.phi3 = (4.0 * st.phi3 - half.phi3) / 3.0;
+    st.phi4 = (4.0 * st.phi4 - half.phi4) / 3.0;
   }
   st.nodes = nodes;
   return st;
