@@ -46,7 +46,7 @@ TEST(ExponentialIntegral, MatchesQuadratureOverTheComplexPlane) {
   // Radii across both algorithms and their switch (series where |z| + Re z <= 4.5),
   // angles over the whole principal sheet, including 1e-6 from the cut.
   double worst = 0.0;
-  for (double r : {1e-3, 0.1, 0.7, 1.5, 2.2, 2.3, 3.0, 4.4, 4.6, 7.0, 12.0, 25.0, 40.0, 60.0}) {
+  for (double r : {1e-3, 0.1, 0.7, 1.5, 2.2, 2.3, 3.0, 4.4, 4.6, 7.0, 12.0, 25.0, 40.0, 49.9, 50.1, 80.0, 150.0}) {
     for (int k = 0; k <= 48; ++k) {
       double arg = -pi + pi * k / 24.0;
       if (k == 0) arg = -pi + 1e-6;
@@ -86,7 +86,7 @@ TEST(ExponentialIntegral, MatchesBoostExpintOnThePositiveRealAxis) {
 TEST(ExponentialIntegral, BranchOnTheNegativeRealAxis) {
   // E1(-x +- i0) = -Ei(x) -+ i pi (A&S 5.1.7): the sign of the zero imaginary part
   // picks the side of the cut, as for std::log.
-  for (double x : {1e-6, 0.3, 1.0, 4.0, 10.0, 30.0, 60.0}) {
+  for (double x : {1e-6, 0.3, 1.0, 4.0, 10.0, 30.0, 49.0, 60.0, 300.0, 700.0}) {
     const double ei = boost::math::expint(x);
     const cd above = seastrip::exponential_integral_e1(cd(-x, 0.0));
     const cd below = seastrip::exponential_integral_e1(cd(-x, -0.0));
@@ -94,6 +94,15 @@ TEST(ExponentialIntegral, BranchOnTheNegativeRealAxis) {
     EXPECT_NEAR(above.imag(), -pi, 1e-13) << x;
     EXPECT_LT(std::abs(below.real() + ei) / std::abs(ei), 1e-13) << x;
     EXPECT_NEAR(below.imag(), pi, 1e-13) << x;
+  }
+}
+
+TEST(ExponentialIntegral, ScaledFormFarOut) {
+  // The Green function meets |z| up to K times the section size at high frequency,
+  // e.g. 1e5 in the infinite-frequency checks: no overflow, ~1/z behaviour.
+  for (cd z : {cd(-2e5, 1e3), cd(-2e5, 0.0), cd(-1e4, -3e3), cd(0.0, 1e6), cd(5e4, 1.0)}) {
+    const cd u = 1.0 / z;
+    EXPECT_LT(relative_error(seastrip::scaled_exponential_integral_e1(z), u * (1.0 - u + 2.0 * u * u - 6.0 * u * u * u)), 1e-12) << z;
   }
 }
 

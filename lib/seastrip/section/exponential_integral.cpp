@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace seastrip {
 namespace {
@@ -55,7 +56,31 @@ cd scaled_e1_continued_fraction(cd z) {
   return h;
 }
 
-// Switch between the two. The series where its cancellation loss e^{|z| + Re z}
+// Asymptotic series (A&S 5.1.51) for large |z|: e^z E1(z) ~ sum_n (-1)^n n!/z^{n+1},
+// cut at its smallest term n ~ |z|, where the error is ~ e^{-|z|}: below 1e-21 for
+// |z| > 50, anywhere on the sheet. Near the negative real axis it misses the
+// exponentially small Stokes term -i pi sgn(Im z) e^z, which is far below rounding
+// relative to e^z E1(z) ~ 1/z there, but is the whole imaginary part of E1 on the
+// cut (E1(-x +- i0) = -Ei(x) -+ i pi), so it is added back in that sector.
+cd scaled_e1_asymptotic(cd z) {
+  const cd u = 1.0 / z;
+  cd term = u;
+  cd sum = u;
+  double last = std::abs(term);
+  for (int n = 1; n < 200; ++n) {
+    term *= -static_cast<double>(n) * u;
+    const double size = std::abs(term);
+    if (size > last) break;  // past the smallest term
+    sum += term;
+    last = size;
+    if (size <= 0.25 * eps * std::abs(sum)) break;
+  }
+  return sum;
+}
+
+constexpr double asymptotic_radius = 50.0;
+
+// Switch between the algorithms. The series where its cancellation loss e^{|z| + Re z}
 // stays below e^{4.5} ~ 90 (relative error < 2e-14): that is |z| <= 2.25 on the
 // positive real axis, |z| <= 4.5 on the imaginary axis, and a parabola-shaped
 // neighbourhood of the negative real axis, |Im z|^2 <= 9 |Re z| + 20 roughly,
@@ -68,16 +93,30 @@ bool use_series(cd z) {
   return false;
 }
 
+cd scaled_large(cd z) {
+  cd value = scaled_e1_asymptotic(z);
+  if (use_series(z)) value -= (std::signbit(z.imag()) ? -1.0 : 1.0) * cd(0.0, std::numbers::pi) * std::exp(z);
+  return value;
+}
+
 }  // namespace
 
 cd exponential_integral_e1(cd z) {
   if (z == cd(0.0, 0.0)) return {std::numeric_limits<double>::infinity(), 0.0};
+  if (std::abs(z) > asymptotic_radius) {
+    // e^{-z} times the asymptotic sum, but the Stokes term separately so that it
+    // stays exactly -+ i pi on the cut instead of picking up e^{-z} e^{z} rounding.
+    cd value = std::exp(-z) * scaled_e1_asymptotic(z);
+    if (use_series(z)) value -= (std::signbit(z.imag()) ? -1.0 : 1.0) * cd(0.0, std::numbers::pi);
+    return value;
+  }
   if (use_series(z)) return e1_series(z);
   return scaled_e1_continued_fraction(z) * std::exp(-z);
 }
 
 cd scaled_exponential_integral_e1(cd z) {
   if (z == cd(0.0, 0.0)) return {std::numeric_limits<double>::infinity(), 0.0};
+  if (std::abs(z) > asymptotic_radius) return scaled_large(z);
   if (use_series(z)) return std::exp(z) * e1_series(z);
   return scaled_e1_continued_fraction(z);
 }

@@ -1,0 +1,141 @@
+#pragma once
+// Frank close-fit method (Frank 1967, NSRDC report 2375; Journee & Adegeest,
+// SEAWAY theoretical manual, TU Delft report 1370, ch. 4): pulsating sources of
+// constant strength on N straight panels of the port half of a symmetric section,
+// mirrored to starboard, with the deep-water free-surface Green function
+// (green_function.hpp); collocation at the panel midpoints.
+//
+// - Symmetric (heave) and antisymmetric (sway, roll) problems are solved apart,
+//   each on the half with image sources of equal resp. opposite strength.
+// - Irregular frequencies (where the source formulation has no unique solution
+//   because the interior problem phi = 0 on the hull, phi_z = K phi on the
+//   interior waterplane has an eigenvalue; for a rectangle B x T at
+//   K = (n pi / B) coth(n pi T / B), n odd symmetric, n even antisymmetric) are
+//   removed with an interior lid: extra source panels on the waterplane inside the
+//   section free the interior potential from the free-surface condition there,
+//   and instead it must satisfy the damped condition
+//       phi_z = K (1 + i w(y)) phi,   w = 1 - (y / y_wl)^2  on the lid.
+//   The interior problem (phi = 0 on the hull, that on the lid) then has no
+//   eigenvalue at any K: Green's identity gives int_D |grad phi|^2 =
+//   int_lid (K + i K w) |phi|^2, whose imaginary part forces phi = phi_z = 0 on
+//   the lid and so phi = 0 (unique continuation); the source strengths are
+//   unique at every frequency, and the exterior solution is untouched. w vanishes
+//   at the waterline corner so that the lid condition there agrees with the
+//   exterior free-surface condition the hull data satisfy; the plain choices
+//   phi = 0 or phi_z = 0 on the lid conflict with it at the corner, make the
+//   source strengths singular there and cost percent-level accuracy (tried).
+//   The interior-waterplane idea is that of the SEAWAY manual's extra waterline
+//   points (ch. 4) and of Ohmatsu's (1975) lid; the damping term is ours.
+// - Coefficients from the pressure integral of the unit-velocity potentials;
+//   wave forces from Froude-Krylov plus diffraction by the radiation potentials
+//   (Salvesen, Tuck & Faltinsen 1970 eq. 27-ish: Green's theorem turns the
+//   diffraction potential's force into an integral of phi_j times the incident
+//   wave's normal velocity), so any number of headings costs no new solve.
+//
+// The per-section work (panelling, the frequency-independent Rankine part of the
+// influence matrices) sits in CloseFitSection, made once and shared by all
+// frequencies; per frequency only the wave part (one E1 per panel end and field
+// point) and two complex LU factorisations remain.
+
+#include <Eigen/Core>
+#include <array>
+#include <complex>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "seastrip/section/section_model.hpp"
+
+namespace seastrip {
+
+struct CloseFitOptions {
+  int panels = 32;        // N: panels on the port half
+  int lid_panels = -1;    // interior-lid panels on the half waterplane; -1: max(3, N/8)
+  bool suppress_irregular_frequencies = true;  // false: no lid (for tests and comparison)
+  double corner_angle_deg = 20.0;  // contour vertices turning more than this are kept as panel ends
+  bool curvature_correction = true;  // self-influence of the arc a flat panel stands for (close_fit.cpp)
+};
+
+// The panelled section and its frequency-independent influence parts.
+class CloseFitSection {
+ public:
+  CloseFitSection(const Section& section, const CloseFitOptions& options);
+
+  Eigen::Index body_panels() const noexcept { return n_body_; }
+  Eigen::Index lid_panels() const noexcept { return n_lid_; }
+  // Panel ends of the port half, keel (y = 0) to the waterline point.
+  const std::vector<Point2>& nodes() const noexcept { return nodes_; }
+  const std::vector<Point2>& midpoints() const noexcept { return mid_; }
+  const std::vector<double>& lengths() const noexcept { return length_; }
+  // Unit normals into the fluid, and the generalised normals n2 = n_y, n3 = n_z,
+  // n4 = y n_z - z n_y (roll about the waterline point) of the body panels.
+  const Eigen::MatrixX3d& mode_normals() const noexcept { return mode_normal_; }
+  const std::vector<Point2>& normals() const noexcept { return normal_; }
+
+ private:
+  friend class CloseFit;
+  friend class CloseFitSolution;
+  Eigen::Index n_body_ = 0, n_lid_ = 0;
+  std::vector<Point2> nodes_;             // N + 1 body panel ends
+  std::vector<Point2> ends_;              // all panel ends: body nodes, then lid nodes (but the shared one)
+  std::vector<std::array<int, 2>> panel_end_;  // per panel (body then lid): indices into ends_
+  std::vector<Point2> mid_, tangent_, normal_;  // per panel
+  std::vector<double> length_;
+  Eigen::MatrixX3d mode_normal_;          // body panels x (n2, n3, n4)
+  // Rankine part (ln r - ln r') with the mirror panels: [0] symmetric, [1] antisymmetric.
+  std::array<Eigen::MatrixXd, 2> rankine_normal_;     // body rows x all panels (d/dn at midpoints)
+  std::array<Eigen::MatrixXd, 2> rankine_potential_;  // body rows x all panels
+  std::vector<double> lid_weight_;  // w(y) = 1 - (y / y_wl)^2 at the lid midpoints
+};
+
+class CloseFitSolution final : public SectionSolution {
+ public:
+  const SectionCoefficients& coefficients() const override { return coefficients_; }
+  SectionWaveForce wave_force(double heading_rad) const override;
+
+  // Beyond the interface, for checks and for whoever wants them:
+  double a42() const noexcept { return a42_; }  // -rho Re int phi_2 n_4: reciprocity partner of a24
+  double b42() const noexcept { return b42_; }
+  // Far-field amplitude of the unit-velocity radiation potential of sway, heave,
+  // roll (index 0, 1, 2) towards y -> +inf: phi_j -> A_j e^{K z} e^{-i K y}. Towards
+  // y -> -inf it is -A (sway, roll) resp. A (heave). The radiated wave per unit
+  // motion amplitude is K |A_j|, and energy conservation gives b_jj = rho omega |A_j|^2.
+  const std::array<std::complex<double>, 3>& far_field_amplitude() const noexcept { return far_field_; }
+  // Unit-velocity potentials at the body panel midpoints (port half), columns sway, heave, roll.
+  const Eigen::MatrixX3cd& potentials() const noexcept { return potential_; }
+  const CloseFitSection& panels() const noexcept { return *section_; }
+
+ private:
+  friend class CloseFit;
+  std::shared_ptr<const CloseFitSection> section_;
+  SectionCoefficients coefficients_;
+  double a42_ = 0.0, b42_ = 0.0;
+  double rho_ = 0.0, g_ = 0.0;
+  std::array<std::complex<double>, 3> far_field_{};
+  Eigen::MatrixX3cd potential_;
+};
+
+class CloseFit final : public SectionModel {
+ public:
+  explicit CloseFit(CloseFitOptions options = {});
+
+  std::string_view name() const override { return "closefit"; }
+  std::unique_ptr<SectionSolution> solve(const Section& section, double omega,
+                                         const Environment& env) const override;
+  SectionCoefficients infinite_frequency(const Section& section, const Environment& env) const override;
+
+  // The same in two steps, to panel a section once and solve it at many frequencies.
+  // Throws Error for sections the method does not take yet (asymmetric, several
+  // contours, finite depth).
+  std::shared_ptr<const CloseFitSection> prepare(const Section& section) const;
+  std::unique_ptr<CloseFitSolution> solve(std::shared_ptr<const CloseFitSection> panels, double omega,
+                                          const Environment& env) const;
+  SectionCoefficients infinite_frequency(const CloseFitSection& panels, const Environment& env) const;
+
+  const CloseFitOptions& options() const noexcept { return options_; }
+
+ private:
+  CloseFitOptions options_;
+};
+
+}  // namespace seastrip
