@@ -94,7 +94,7 @@ SectionCoefficients lewis_infinite_frequency(const LewisForm& form, const Enviro
 // (max(|a|, |b|/omega), floored at 1e-3 rho M_s^n so that a coefficient that is
 // identically zero, a circle's roll, does not stall it).
 struct UrsellTasaiOptions {
-  double tolerance = 5e-6;  // leaves a truncation error of ~1e-5 (the change decays ~1/M^3)
+  double tolerance = 1e-5;  // leaves a truncation error of ~1e-4 at most (see the report's table)
   int min_multipoles = 8;
   int max_multipoles = 40;
   int step = 2;
