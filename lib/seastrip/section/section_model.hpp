@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "seastrip/core/environment.hpp"
+#include "seastrip/core/error.hpp"
 #include "seastrip/geometry/section.hpp"
 
 namespace seastrip {
@@ -57,6 +58,17 @@ class SectionSolution {
   virtual const SectionCoefficients& coefficients() const = 0;
   // Wave force for the wave direction beta [rad] (DESIGN.md convention).
   virtual SectionWaveForce wave_force(double heading_rad) const = 0;
+  // With forward speed the section oscillates at the encounter frequency
+  // (coefficients().omega) while the incident wave has its own frequency
+  // omega_0 and wavenumber omega_0^2 / g; STF (1970) take the radiation
+  // potentials at the encounter frequency and the incident wave at its own.
+  // Methods that have this override it; the default serves omega_0 == omega only.
+  virtual SectionWaveForce wave_force_at_speed(double heading_rad, double wave_frequency) const {
+    if (wave_frequency != coefficients().omega)
+      throw Error("this section method does not yet give wave forces at forward speed (encounter frequency "
+                  "different from the wave frequency)");
+    return wave_force(heading_rad);
+  }
   // Warnings as data (e.g. a Lewis form fitted with a moved sigma, a series that
   // did not converge); the caller adds which strip it was. Empty by default.
   virtual std::vector<std::string> warnings() const { return {}; }

@@ -1,0 +1,1 @@
+seastrip_module(motion SOURCES motions.cpp DEPENDS seastrip_strip)

@@ -1,0 +1,87 @@
+#include "seastrip/motion/motions.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <numbers>
+#include <fmt/format.h>
+
+#include "seastrip/core/error.hpp"
+
+namespace seastrip {
+
+using cd = std::complex<double>;
+
+Matrix6d rigid_body_mass_matrix(double mass, const RadiiOfGyration& k) {
+  Matrix6d m = Matrix6d::Zero();
+  m(0, 0) = m(1, 1) = m(2, 2) = mass;
+  m(3, 3) = mass * k.roll * k.roll;
+  m(4, 4) = mass * k.pitch * k.pitch;
+  m(5, 5) = mass * k.yaw * k.yaw;
+  return m;
+}
+
+Vector6cd solve_motions(double encounter_frequency, const Matrix6d& mass, const RadiationMatrices& radiation,
+                        const Matrix6d& extra_damping, const Matrix6d& stiffness, const Vector6cd& excitation) {
+  const double w = radiation.solved_frequency > 0.0 ? radiation.solved_frequency : std::abs(encounter_frequency);
+  Matrix6cd system = (-w * w * (mass + radiation.added_mass) + stiffness).cast<cd>() +
+                     cd(0.0, w) * (radiation.damping + extra_damping).cast<cd>();
+  // A DOF with no mass, stiffness or damping at all (yaw of a body with no
+  // yaw inertia given, say) would make the system singular: restrain it.
+  for (int j = 0; j < 6; ++j)
+    if (system.row(j).cwiseAbs().maxCoeff() == 0.0) system(j, j) = 1.0;
+  const Eigen::PartialPivLU<Matrix6cd> lu(system);
+  Vector6cd x = lu.solve(excitation);
+  if (!x.allFinite()) throw Error(fmt::format("the equations of motion are singular at omega_e = {} rad/s", w));
+  return x;
+}
+
+NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffness,
+                         const std::function<RadiationMatrices(double)>& radiation_at, double extra_damping) {
+  NaturalMode mode;
+  mode.dof = dof;
+  const double c = stiffness(dof, dof), m = mass(dof, dof);
+  if (!(c > 0.0) || !(m > 0.0)) return mode;
+  double w = std::sqrt(c / m);
+  RadiationMatrices r;
+  for (mode.iterations = 1; mode.iterations <= 50; ++mode.iterations) {
+    r = radiation_at(w);
+    const double next = std::sqrt(c / (m + r.added_mass(dof, dof)));
+    const bool done = std::abs(next - w) <= 1e-8 * w;
+    // Under-relaxed: A(omega) falls with omega near heave resonance, which can
+    // make the plain iteration oscillate.
+    w = done ? next : 0.5 * (w + next);
+    if (done) {
+      mode.converged = true;
+      break;
+    }
+  }
+  r = radiation_at(w);
+  mode.frequency = w;
+  mode.period = 2.0 * std::numbers::pi / w;
+  mode.added = r.added_mass(dof, dof);
+  mode.damping_ratio = (r.damping(dof, dof) + extra_damping) / (2.0 * std::sqrt((m + mode.added) * c));
+  return mode;
+}
+
+double critical_roll_damping(const NaturalMode& roll, const Matrix6d& mass, const Matrix6d& stiffness) {
+  if (!(stiffness(3, 3) > 0.0)) return 0.0;
+  return 2.0 * std::sqrt((mass(3, 3) + roll.added) * stiffness(3, 3));
+}
+
+Eigen::Vector3cd point_motion(const Vector6cd& x, const Eigen::Vector3d& point, const Eigen::Vector3d& cog) {
+  const Eigen::Vector3cd r = (point - cog).cast<cd>();
+  const Eigen::Vector3cd theta = x.tail<3>();
+  return x.head<3>() + theta.cross(r);
+}
+
+Eigen::Vector3cd felt_acceleration(const Vector6cd& x, double encounter_frequency, const Eigen::Vector3d& point,
+                                   const Eigen::Vector3d& cog, double g) {
+  const double w = encounter_frequency;
+  Eigen::Vector3cd a = -w * w * point_motion(x, point, cog);
+  // Gravity in ship axes, to first order: g_ship = (g eta5, -g eta4, -g).
+  a.x() -= g * x(4);
+  a.y() += g * x(3);
+  return a;
+}
+
+}  // namespace seastrip

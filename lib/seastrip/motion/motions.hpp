@@ -1,0 +1,64 @@
+#pragma once
+// The linear equations of motion of the ship in regular waves, about G:
+//   [-omega_e^2 (M + A) + i omega_e (B + B_extra) + C] X = F        (seed eq. 3.01)
+// their RAOs, the motions of points on the ship, and the uncoupled natural
+// periods and damping ratios.
+
+#include <Eigen/Core>
+#include <complex>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seastrip/geometry/hull.hpp"
+#include "seastrip/strip/strip_theory.hpp"
+
+namespace seastrip {
+
+using Matrix6cd = Eigen::Matrix<std::complex<double>, 6, 6>;
+
+// Rigid-body mass matrix about G: diag(m, m, m, m k_xx^2, m k_yy^2, m k_zz^2),
+// products of inertia taken as zero (a ship symmetric port-starboard with
+// gyradii about its principal axes).
+Matrix6d rigid_body_mass_matrix(double mass, const RadiiOfGyration& gyration);
+
+// X for one frequency of encounter. `extra_damping` adds to B (e.g. linear
+// viscous roll damping). Surge is solved like the rest (strip theory's
+// estimate; see StripTheoryOptions).
+Vector6cd solve_motions(double encounter_frequency, const Matrix6d& mass, const RadiationMatrices& radiation,
+                        const Matrix6d& extra_damping, const Matrix6d& stiffness, const Vector6cd& excitation);
+
+// Uncoupled natural frequency of DOF j: omega = sqrt(C_jj / (M_jj + A_jj(omega))),
+// solved by fixed-point iteration on A_jj(omega) (the added mass of a ship
+// changes slowly enough near resonance for it to converge in a few steps),
+// and the damping ratio B_jj / (2 sqrt((M_jj + A_jj) C_jj)) there.
+struct NaturalMode {
+  int dof = 0;
+  double frequency = 0.0;    // [rad/s]; 0 when C_jj <= 0
+  double period = 0.0;       // [s]
+  double added = 0.0;        // A_jj at that frequency
+  double damping_ratio = 0.0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffness,
+                         const std::function<RadiationMatrices(double)>& radiation_at, double extra_damping = 0.0);
+
+// Linear roll damping as a fraction of critical at the roll natural frequency:
+// B44_extra = fraction * 2 sqrt((I44 + A44) C44).
+double critical_roll_damping(const NaturalMode& roll, const Matrix6d& mass, const Matrix6d& stiffness);
+
+// Motion of a point P fixed on the ship from the six motions at G:
+// x_P = x_G + theta x (P - G) for small rotations theta = (eta4, eta5, eta6).
+Eigen::Vector3cd point_motion(const Vector6cd& motion, const Eigen::Vector3d& point, const Eigen::Vector3d& cog);
+
+// The acceleration a cargo lashing feels at P, in ship axes: the point's
+// acceleration less gravity as the ship sees it tilted, a - g_ship, whose
+// dynamic part is (a_x - g eta5, a_y + g eta4, a_z): the g sin of pitch and
+// roll adds to the longitudinal and transverse accelerations.
+Eigen::Vector3cd felt_acceleration(const Vector6cd& motion, double encounter_frequency, const Eigen::Vector3d& point,
+                                   const Eigen::Vector3d& cog, double g);
+
+}  // namespace seastrip

@@ -1,0 +1,259 @@
+#include "seastrip/strip/strip_theory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <set>
+
+#include "seastrip/core/error.hpp"
+
+namespace seastrip {
+namespace {
+
+using cd = std::complex<double>;
+constexpr cd I{0.0, 1.0};
+
+// Sectional coefficients with the sway-roll terms moved from the waterline
+// point O to the height of G. With z_G the body-frame height of G, the sway
+// of O is eta2 + z_G eta4 and the roll moment about G is M4_O + z_G F2, so
+// a24_G = a24 + z_G a22 and a44_G = a44 + 2 z_G a24 + z_G^2 a22 (likewise b).
+struct SectionAtG {
+  double a22, b22, a33, b33, a44, b44, a24, b24;
+};
+
+SectionAtG at_g(const SectionCoefficients& c, double zg) {
+  return {c.a22, c.b22, c.a33, c.b33, c.a44 + 2.0 * zg * c.a24 + zg * zg * c.a22,
+          c.b44 + 2.0 * zg * c.b24 + zg * zg * c.b22, c.a24 + zg * c.a22, c.b24 + zg * c.b22};
+}
+
+// The integrals of the incident wave's phase over one strip, x in
+// [c - h/2, c + h/2], with the sectional force held constant over the strip
+// (the strip-theory assumption), done exactly rather than by the midpoint rule
+// (a Filon-type rule): with kappa = k cos(beta), u = kappa h / 2,
+//   w0 = int e^{-i kappa x} dx   = h e^{-i kappa c} sinc(u)
+//   w1 = int x e^{-i kappa x} dx = e^{-i kappa c} (c h sinc(u) + i h^2/2 sinc'(u)).
+// The midpoint rule would be off by O((k h)^2), 4% at k h = 1; this way a
+// prismatic hull's integrals are exact at any wavelength.
+struct PhaseWeights {
+  cd w0, w1;
+};
+
+PhaseWeights phase_weights(double kappa, double c, double h) {
+  const double u = 0.5 * kappa * h;
+  double sinc = 1.0, dsinc = 0.0;
+  if (std::abs(u) < 1e-4) {
+    sinc = 1.0 - u * u / 6.0;
+    dsinc = -u / 3.0;
+  } else {
+    sinc = std::sin(u) / u;
+    dsinc = (u * std::cos(u) - std::sin(u)) / (u * u);
+  }
+  const cd e = std::exp(-I * kappa * c);
+  return {h * e * sinc, e * (c * h * sinc + I * 0.5 * h * h * dsinc)};
+}
+
+}  // namespace
+
+StripTheory::StripTheory(std::vector<Strip> strips, const SectionModel& model, Environment env,
+                         Eigen::Vector3d centre_of_gravity, double displaced_mass, StripTheoryOptions options)
+    : strips_(std::move(strips)), model_(model), env_(env), cog_(centre_of_gravity), displaced_mass_(displaced_mass),
+      options_(options) {
+  if (strips_.empty()) throw Error("strip theory needs at least one strip");
+  std::sort(strips_.begin(), strips_.end(), [](const Strip& a, const Strip& b) { return a.x < b.x; });
+  double max_area = 0.0;
+  for (const Strip& s : strips_) {
+    length_ += s.length;
+    max_area = std::max(max_area, s.section.area);
+  }
+  x_aft_ = strips_.front().x - 0.5 * strips_.front().length;
+  if (options_.transom_terms && strips_.front().section.area > options_.transom_area_fraction * max_area) transom_ = 0;
+}
+
+double StripTheory::solve_frequency(double encounter_frequency) const {
+  const double floor = options_.min_encounter_frequency * std::sqrt(env_.g / length_);
+  return std::max(std::abs(encounter_frequency), floor);
+}
+
+const StripTheory::SectionSet& StripTheory::sections_at(double frequency) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = cache_.find(frequency);
+  if (it != cache_.end()) return *it->second;
+  auto set = std::make_unique<SectionSet>();
+  set->solutions.resize(strips_.size());
+  std::set<std::string> seen(warnings_.begin(), warnings_.end());
+  for (std::size_t i = 0; i < strips_.size(); ++i) {
+    const Strip& s = strips_[i];
+    if (s.section.empty()) continue;
+    try {
+      set->solutions[i] = model_.solve(s.section, frequency, env_);
+    } catch (const Error& e) {
+      throw Error(fmt::format("strip {} at x = {:.4g} m ({} method): {}", i + 1, s.x, model_.name(), e.what()));
+    }
+    for (const std::string& w : set->solutions[i]->warnings()) {
+      std::string line = fmt::format("strip {} at x = {:.4g} m: {}", i + 1, s.x, w);
+      if (seen.insert(line).second) warnings_.push_back(std::move(line));
+    }
+  }
+  return *cache_.emplace(frequency, std::move(set)).first->second;
+}
+
+std::vector<std::string> StripTheory::warnings() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return warnings_;
+}
+
+std::size_t StripTheory::solved_frequency_count() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return cache_.size();
+}
+
+RadiationMatrices StripTheory::radiation(double encounter_frequency, double speed) const {
+  RadiationMatrices out;
+  out.encounter_frequency = encounter_frequency;
+  const double w = speed == 0.0 ? encounter_frequency : solve_frequency(encounter_frequency);
+  if (!(w > 0.0)) throw Error(fmt::format("frequency of oscillation must be positive, got {}", encounter_frequency));
+  out.solved_frequency = w;
+  const SectionSet& set = sections_at(w);
+  const double zg = cog_.z();
+
+  // Zero-speed integrals (STF Table 1 with U = 0): a for added mass, b for damping.
+  struct Integrals {
+    double s22 = 0, s24 = 0, s26 = 0, s44 = 0, s46 = 0, s66 = 0, s33 = 0, s35 = 0, s55 = 0;
+  } a, b;
+  for (std::size_t i = 0; i < strips_.size(); ++i) {
+    if (!set.solutions[i]) continue;
+    const SectionAtG c = at_g(set.solutions[i]->coefficients(), zg);
+    // Moments of the strip about G with the coefficients constant over it:
+    // int dx = h, int xi dx = h xi_c, int xi^2 dx = h (xi_c^2 + h^2/12).
+    const double h = strips_[i].length, xc = strips_[i].x - cog_.x();
+    const double m0 = h, m1 = h * xc, m2 = h * (xc * xc + h * h / 12.0);
+    auto add = [&](Integrals& s, double c22, double c33, double c44, double c24) {
+      s.s22 += c22 * m0;
+      s.s24 += c24 * m0;
+      s.s26 += c22 * m1;
+      s.s44 += c44 * m0;
+      s.s46 += c24 * m1;
+      s.s66 += c22 * m2;
+      s.s33 += c33 * m0;
+      s.s35 -= c33 * m1;  // vertical motion at xi is eta3 - xi eta5 (pitch bow down)
+      s.s55 += c33 * m2;
+    };
+    add(a, c.a22, c.a33, c.a44, c.a24);
+    add(b, c.b22, c.b33, c.b44, c.b24);
+  }
+
+  // Transom (aft end) section coefficients, STF's a^A, b^A at x_A: those of the
+  // aftmost strip, the nearest section solved.
+  SectionAtG t{0, 0, 0, 0, 0, 0, 0, 0};
+  if (transom_ >= 0 && set.solutions[transom_]) t = at_g(set.solutions[transom_]->coefficients(), zg);
+  const double xa = x_aft_ - cog_.x();
+  const double U = speed, q = U / (w * w), q2 = U * U / (w * w);
+
+  Matrix6d& A = out.added_mass;
+  Matrix6d& B = out.damping;
+  A(0, 0) = options_.surge_added_mass_fraction * displaced_mass_;
+  // Heave and pitch (STF Table 1).
+  A(2, 2) = a.s33 - q * t.b33;
+  B(2, 2) = b.s33 + U * t.a33;
+  A(2, 4) = a.s35 - q * b.s33 + q * xa * t.b33 - q2 * t.a33;
+  B(2, 4) = b.s35 + U * a.s33 - U * xa * t.a33 - q2 * t.b33;
+  A(4, 2) = a.s35 + q * b.s33 + q * xa * t.b33;
+  B(4, 2) = b.s35 - U * a.s33 - U * xa * t.a33;
+  A(4, 4) = a.s55 + q2 * a.s33 - q * xa * xa * t.b33 + q2 * xa * t.a33;
+  B(4, 4) = b.s55 + q2 * b.s33 + U * xa * xa * t.a33 + q2 * xa * t.b33;
+  // Sway, roll and yaw (STF Table 1).
+  A(1, 1) = a.s22 - q * t.b22;
+  B(1, 1) = b.s22 + U * t.a22;
+  A(1, 3) = A(3, 1) = a.s24 - q * t.b24;
+  B(1, 3) = B(3, 1) = b.s24 + U * t.a24;
+  A(1, 5) = a.s26 + q * b.s22 - q * xa * t.b22 + q2 * t.a22;
+  B(1, 5) = b.s26 - U * a.s22 + U * xa * t.a22 + q2 * t.b22;
+  A(5, 1) = a.s26 - q * b.s22 - q * xa * t.b22;
+  B(5, 1) = b.s26 + U * a.s22 + U * xa * t.a22;
+  A(3, 3) = a.s44 - q * t.b44;
+  B(3, 3) = b.s44 + U * t.a44;
+  A(3, 5) = a.s46 + q * b.s24 - q * xa * t.b24 + q2 * t.a24;
+  B(3, 5) = b.s46 - U * a.s24 + U * xa * t.a24 + q2 * t.b24;
+  A(5, 3) = a.s46 - q * b.s24 - q * xa * t.b24;
+  B(5, 3) = b.s46 + U * a.s24 + U * xa * t.a24;
+  A(5, 5) = a.s66 + q2 * a.s22 - q * xa * xa * t.b22 + q2 * xa * t.a22;
+  B(5, 5) = b.s66 + q2 * b.s22 + U * xa * xa * t.a22 + q2 * xa * t.b22;
+  return out;
+}
+
+WaveExcitation StripTheory::excitation(double wave_frequency, double heading_rad, double speed) const {
+  if (!(wave_frequency > 0.0)) throw Error(fmt::format("wave frequency must be positive, got {}", wave_frequency));
+  // Deep water: the sections are deep-water solutions.
+  const double k = wave_frequency * wave_frequency / env_.g;
+  const double cb = std::cos(heading_rad);
+  const double we = wave_frequency - k * speed * cb;  // encounter frequency (seed eq. 3.29)
+  const double w = speed == 0.0 ? wave_frequency : solve_frequency(we);
+  const SectionSet& set = sections_at(w);
+  const double zg = cog_.z();
+  const double rg = env_.rho * env_.g;
+
+  WaveExcitation out;
+  cd h2_sum = 0.0, h3_sum = 0.0;  // int h dx, for STF's speed terms in pitch and yaw
+  for (std::size_t i = 0; i < strips_.size(); ++i) {
+    const Strip& s = strips_[i];
+    if (!set.solutions[i]) continue;
+    // int over the strip of e^{-i k x cos(beta)} (crest at the origin) and of xi times it, xi = x - x_G.
+    const PhaseWeights pw = phase_weights(k * cb, s.x, s.length);
+    const cd w0 = pw.w0, wxi = pw.w1 - cog_.x() * pw.w0;
+    const SectionWaveForce f = speed == 0.0 ? set.solutions[i]->wave_force(heading_rad)
+                                            : set.solutions[i]->wave_force_at_speed(heading_rad, wave_frequency);
+    const cd fk4 = f.froude_krylov[2] + zg * f.froude_krylov[0];
+    const cd h4 = f.diffraction[2] + zg * f.diffraction[0];
+    out.froude_krylov(1) += f.froude_krylov[0] * w0;
+    out.froude_krylov(2) += f.froude_krylov[1] * w0;
+    out.froude_krylov(3) += fk4 * w0;
+    out.froude_krylov(4) -= f.froude_krylov[1] * wxi;
+    out.froude_krylov(5) += f.froude_krylov[0] * wxi;
+    const cd h2 = f.diffraction[0] * w0, h3 = f.diffraction[1] * w0;
+    out.diffraction(1) += h2;
+    out.diffraction(2) += h3;
+    out.diffraction(3) += h4 * w0;
+    out.diffraction(4) -= f.diffraction[1] * wxi;
+    out.diffraction(5) += f.diffraction[0] * wxi;
+    h2_sum += h2;
+    h3_sum += h3;
+    // Surge: the incident pressure gradient dp/dx = -i k cos(beta) p over the
+    // section's area, p = rho g e^{k z} at its centroid, times (1 + a11/M) for
+    // the Morison diffraction part (StripTheoryOptions).
+    const cd fk1 = I * k * cb * rg * s.section.area * std::exp(k * s.section.centroid.y()) * w0;
+    out.froude_krylov(0) += fk1;
+    out.diffraction(0) += options_.surge_added_mass_fraction * fk1;
+    // Its moment about G, (r x F)_y = (z_c - z_G) F1: in long waves it turns the
+    // pitch moment into the wave slope times the whole C55, rho g (I_L + V (z_B - z_G)).
+    const double arm = s.section.centroid.y() - zg;
+    out.froude_krylov(4) += arm * fk1;
+    out.diffraction(4) += arm * options_.surge_added_mass_fraction * fk1;
+  }
+  if (speed != 0.0) {
+    // STF eqs. 38-41: the forward-speed parts of the diffraction, -U/(i omega_e)
+    // int h3 in pitch and +U/(i omega_e) int h2 in yaw, plus the transom terms.
+    const cd u = speed / (I * w);
+    out.diffraction(4) -= u * h3_sum;
+    out.diffraction(5) += u * h2_sum;
+    if (transom_ >= 0 && set.solutions[transom_]) {
+      const SectionWaveForce f = set.solutions[transom_]->wave_force_at_speed(heading_rad, wave_frequency);
+      const cd phase = std::exp(-I * k * x_aft_ * cb);
+      const double xa = x_aft_ - cog_.x();
+      const cd h2 = f.diffraction[0] * phase, h3 = f.diffraction[1] * phase;
+      const cd h4 = (f.diffraction[2] + zg * f.diffraction[0]) * phase;
+      out.diffraction(1) += u * h2;
+      out.diffraction(2) += u * h3;
+      out.diffraction(3) += u * h4;
+      out.diffraction(4) -= u * xa * h3;
+      out.diffraction(5) += u * xa * h2;
+    }
+  }
+  if (we < 0.0) {
+    // Overtaking waves: Re{F e^{i omega_e t}} = Re{conj(F) e^{i |omega_e| t}}.
+    out.froude_krylov = out.froude_krylov.conjugate();
+    out.diffraction = out.diffraction.conjugate();
+  }
+  return out;
+}
+
+}  // namespace seastrip

@@ -1,0 +1,113 @@
+#pragma once
+// Strip theory: the sectional coefficients and wave forces of the strips
+// integrated over the length into the 6-DOF added mass A, damping B and wave
+// excitation F of the ship, about its centre of gravity G, with forward speed
+// after Salvesen, Tuck & Faltinsen (1970), "Ship motions and sea loads", SNAME
+// Trans. 78 (STF below), Table 1 (radiation) and eqs. 36-41 (excitation).
+//
+// Each strip stands for its length dx with its section's coefficients held
+// constant over it; the moments over the strip (x, x^2, and the incident
+// wave's phase e^{-i k x cos beta}) are integrated exactly, so a prismatic box
+// is integrated exactly at any wavelength (see phase_weights in the .cpp).
+
+#include <Eigen/Core>
+#include <complex>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "seastrip/core/environment.hpp"
+#include "seastrip/geometry/section.hpp"
+#include "seastrip/section/section_model.hpp"
+
+namespace seastrip {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
+
+struct StripTheoryOptions {
+  // |omega_e| below this fraction of sqrt(g / L) is raised to it: the 2D
+  // coefficients diverge (a33 ~ log omega) and the STF speed terms go as
+  // U / omega_e^2 when the ship rides along with the waves, where linear strip
+  // theory has nothing to say anyway. 0.2 sqrt(g/L) is a period of 5 natural
+  // pitch periods of a typical ship; the results there are flagged.
+  double min_encounter_frequency = 0.2;
+  // STF's transom (end) terms where the aftmost strip has a wetted section of
+  // more than `transom_area_fraction` of the largest sectional area.
+  bool transom_terms = true;
+  double transom_area_fraction = 0.01;
+  // Surge, which strip theory does not give: added mass as a fraction of the
+  // displaced mass (a common estimate, 5%; e.g. Journee & Massie 2001 use
+  // 5-10% for ships), no damping, and a Froude-Krylov force from the incident
+  // pressure gradient over each section's area, raised by (1 + that fraction)
+  // as a Morison diffraction term (so a long wave carries the ship exactly with
+  // its particles).
+  double surge_added_mass_fraction = 0.05;
+};
+
+struct RadiationMatrices {
+  double encounter_frequency = 0.0;  // frequency of oscillation omega_e [rad/s], as asked
+  double solved_frequency = 0.0;     // |omega_e| raised to the minimum, at which the sections were solved
+  Matrix6d added_mass = Matrix6d::Zero();
+  Matrix6d damping = Matrix6d::Zero();
+};
+
+struct WaveExcitation {
+  Vector6cd froude_krylov = Vector6cd::Zero();
+  Vector6cd diffraction = Vector6cd::Zero();
+  Vector6cd total() const { return froude_krylov + diffraction; }
+};
+
+class StripTheory {
+ public:
+  // `centre_of_gravity` in the body frame of the strips. `displaced_mass` is
+  // for the surge estimate. The model must outlive this object.
+  StripTheory(std::vector<Strip> strips, const SectionModel& model, Environment env,
+              Eigen::Vector3d centre_of_gravity, double displaced_mass, StripTheoryOptions options = {});
+
+  const std::vector<Strip>& strips() const noexcept { return strips_; }
+  double length() const noexcept { return length_; }
+  bool has_transom() const noexcept { return transom_ >= 0; }
+
+  // A(omega_e), B(omega_e) about G at forward speed U (STF Table 1).
+  RadiationMatrices radiation(double encounter_frequency, double speed) const;
+
+  // Wave excitation per unit wave amplitude about G, phase relative to the
+  // crest at the body origin, for wave frequency omega, heading beta [rad] and
+  // speed U (STF eqs. 36-41). Uses the sectional solutions at the encounter
+  // frequency omega - k U cos(beta) (at |omega_e|, conjugated when it is
+  // negative, so the force stays that of a wave met from the other side).
+  WaveExcitation excitation(double wave_frequency, double heading_rad, double speed) const;
+
+  // The |omega_e| the sections are solved at for a given encounter frequency.
+  double solve_frequency(double encounter_frequency) const;
+
+  // Warnings the section model gave (Lewis fits, convergence), once each.
+  std::vector<std::string> warnings() const;
+
+  // Number of distinct frequencies at which sections have been solved.
+  std::size_t solved_frequency_count() const;
+
+ private:
+  struct SectionSet {
+    std::vector<std::unique_ptr<SectionSolution>> solutions;  // per strip; null for empty strips
+  };
+  const SectionSet& sections_at(double frequency) const;
+
+  std::vector<Strip> strips_;
+  const SectionModel& model_;
+  Environment env_;
+  Eigen::Vector3d cog_;
+  double displaced_mass_;
+  StripTheoryOptions options_;
+  double length_ = 0.0;
+  double x_aft_ = 0.0;  // aft end of the immersed length (x_A of STF)
+  int transom_ = -1;    // strip standing for the transom section, or -1
+
+  mutable std::mutex mutex_;
+  mutable std::map<double, std::unique_ptr<SectionSet>> cache_;
+  mutable std::vector<std::string> warnings_;
+};
+
+}  // namespace seastrip
