@@ -5,4 +5,5 @@ seastrip_test(test_closefit SOURCES test_closefit.cpp LINK seastrip_section VALI
 # Lewis forms and Ursell-Tasai (lewis.cpp), half-circle (half_circle.cpp).
 seastrip_test(test_lewis_form SOURCES test_lewis_form.cpp LINK seastrip_section VALIDATION)
 seastrip_test(test_lewis_radiation SOURCES test_lewis_radiation.cpp LINK seastrip_section VALIDATION)
+seastrip_test(test_lewis_wave_force SOURCES test_lewis_wave_force.cpp LINK seastrip_section VALIDATION)
 seastrip_test(test_half_circle SOURCES test_half_circle.cpp LINK seastrip_section)
