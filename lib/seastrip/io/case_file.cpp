@@ -242,6 +242,11 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
 }
 
 CaseFile read_case_file(const std::filesystem::path& path) {
+  // On Linux a directory opens as a stream and reads as nothing: say what it is
+  // rather than "empty".
+  std::error_code dir_ec;
+  if (std::filesystem::is_directory(path, dir_ec))
+    throw InputError(path.string(), "", "is a directory, expected a case file");
   std::ifstream in(path);
   if (!in) {
     std::error_code ec;

@@ -1,0 +1,2 @@
+seastrip_test(test_io SOURCES test_mesh_import.cpp test_offsets.cpp test_case_file.cpp test_output_files.cpp
+              LINK seastrip_io)

@@ -1,0 +1,332 @@
+// Case files (DESIGN.md "Interface contract"; issue 2 §7 "Bad input"): every
+// bad input is an InputError naming the file, the line and the field and
+// saying what was expected; valid files give the values written, and the
+// defaults of DESIGN.md where nothing is written.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+#include <string>
+
+#include "seastrip/core/error.hpp"
+#include "seastrip/geometry/parametric.hpp"
+#include "seastrip/io/case_file.hpp"
+#include "seastrip/io/hull_files.hpp"
+#include "temp_dir.hpp"
+
+namespace seastrip::io {
+namespace {
+
+using testing::TempDir;
+
+constexpr const char* minimal = "hull: {mesh: box.stl}\nloading: {draft: 5.0, kg: 5.0}\n";
+
+template <class F>
+InputError expect_input_error(F parse) {
+  try {
+    parse();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError";
+  return InputError("", "", "");
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// ------------------------------------------------------------------- valid
+
+TEST(CaseFile, MinimalFileGetsTheDefaults) {
+  const CaseFile c = parse_case(minimal, "/some/dir/my-case.yaml");
+  EXPECT_EQ(c.name, "my-case");  // the file's stem
+  EXPECT_EQ(c.path, "/some/dir/my-case.yaml");
+  // Relative paths are relative to the case file.
+  EXPECT_EQ(c.hull.mesh, std::filesystem::path("/some/dir/box.stl"));
+  EXPECT_TRUE(c.hull.offsets.empty());
+  EXPECT_EQ(c.hull.scale, 1.0);
+  EXPECT_FALSE(c.hull.origin_x.has_value());
+  EXPECT_EQ(c.loading.draft, 5.0);
+  EXPECT_EQ(c.loading.kg, 5.0);
+  EXPECT_EQ(c.loading.trim, 0.0);
+  EXPECT_FALSE(c.loading.lcg.has_value());
+  EXPECT_FALSE(c.loading.mass.has_value());
+  // DESIGN.md defaults: rho 1025, g 9.81, deep water; closefit, one heading
+  // (head seas), zero speed.
+  EXPECT_EQ(c.environment.rho, 1025.0);
+  EXPECT_EQ(c.environment.g, 9.81);
+  EXPECT_TRUE(c.environment.deep_water());
+  EXPECT_EQ(c.analysis.method, "closefit");
+  EXPECT_EQ(c.analysis.headings_deg, std::vector<double>{180.0});
+  EXPECT_EQ(c.analysis.speeds, std::vector<double>{0.0});
+  EXPECT_EQ(c.analysis.roll_damping_critical_fraction, 0.0);
+  ASSERT_FALSE(c.analysis.omega.empty());
+  EXPECT_NEAR(c.analysis.omega.front(), 0.2, 1e-12);
+  EXPECT_NEAR(c.analysis.omega.back(), 2.0, 1e-12);
+  EXPECT_TRUE(c.points.empty());
+}
+
+TEST(CaseFile, EveryKeyOfTheContract) {
+  const std::string yaml = R"(name: north-sea-barge
+hull:
+  offsets: barge.offsets
+  offsets_format: pdstrip
+  scale: 0.3048
+  origin_x: 12.5
+loading:
+  draft: 4.0
+  trim_deg: 1.5
+  kg: 7.0
+  lcg: -0.5
+  mass: 9.9e6
+  gyration: {roll: 10.0, pitch: 25.0, yaw: 26.0}
+environment: {rho: 1000, g: 9.80665, depth: 50}
+analysis:
+  method: lewis
+  strips: 24
+  strip_spacing: cosine
+  omega: {from: 0.2, to: 2.0, count: 10}
+  headings_deg: [180, 135, 90]
+  speeds: [0.0, 2.5]
+  roll_damping: {critical_fraction: 0.05}
+points:
+  - {name: crane tip, x: 10, y: -5, z: 30}
+  - {x: 1, y: 2, z: 3}
+)";
+  const CaseFile c = parse_case(yaml, "dir/case.yaml");
+  EXPECT_EQ(c.name, "north-sea-barge");
+  EXPECT_TRUE(c.hull.mesh.empty());
+  EXPECT_EQ(c.hull.offsets, std::filesystem::path("dir/barge.offsets"));
+  EXPECT_EQ(c.hull.offsets_format, OffsetFormat::pdstrip);
+  EXPECT_EQ(c.hull.scale, 0.3048);
+  EXPECT_EQ(c.hull.origin_x, 12.5);
+  EXPECT_EQ(c.loading.draft, 4.0);
+  EXPECT_NEAR(c.loading.trim, 1.5 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_EQ(c.loading.kg, 7.0);
+  EXPECT_EQ(c.loading.lcg, -0.5);
+  EXPECT_EQ(c.loading.mass, 9.9e6);
+  EXPECT_EQ(c.loading.gyration.roll, 10.0);
+  EXPECT_EQ(c.loading.gyration.pitch, 25.0);
+  EXPECT_EQ(c.loading.gyration.yaw, 26.0);
+  EXPECT_EQ(c.environment.rho, 1000.0);
+  EXPECT_EQ(c.environment.g, 9.80665);
+  EXPECT_EQ(c.environment.depth, 50.0);
+  EXPECT_EQ(c.analysis.method, "lewis");
+  EXPECT_EQ(c.analysis.strips.count, 24);
+  EXPECT_EQ(c.analysis.strips.spacing, StripSpacing::cosine);
+  ASSERT_EQ(c.analysis.omega.size(), 10u);
+  for (std::size_t i = 0; i < 10; ++i) EXPECT_NEAR(c.analysis.omega[i], 0.2 + 0.2 * static_cast<double>(i), 1e-12) << i;
+  EXPECT_EQ(c.analysis.headings_deg, (std::vector<double>{180, 135, 90}));
+  EXPECT_EQ(c.analysis.speeds, (std::vector<double>{0.0, 2.5}));
+  EXPECT_EQ(c.analysis.roll_damping_critical_fraction, 0.05);
+  ASSERT_EQ(c.points.size(), 2u);
+  EXPECT_EQ(c.points[0].name, "crane tip");
+  EXPECT_EQ(c.points[0].position, Eigen::Vector3d(10, -5, 30));
+  EXPECT_FALSE(c.points[1].name.empty());
+  EXPECT_EQ(c.points[1].position, Eigen::Vector3d(1, 2, 3));
+}
+
+TEST(CaseFile, OmegaAsAListOrOneValueAndDeepWater) {
+  const CaseFile list = parse_case(std::string(minimal) + "analysis: {omega: [0.3, 0.5, 1.25], headings_deg: 90, speeds: 3}\n"
+                                   "environment: {depth: deep}\n",
+                                   "c.yaml");
+  EXPECT_EQ(list.analysis.omega, (std::vector<double>{0.3, 0.5, 1.25}));
+  EXPECT_EQ(list.analysis.headings_deg, std::vector<double>{90.0});
+  EXPECT_EQ(list.analysis.speeds, std::vector<double>{3.0});
+  EXPECT_TRUE(list.environment.deep_water());
+  const CaseFile one = parse_case(std::string(minimal) + "analysis: {omega: {from: 0.7, to: 0.7, count: 1}}\n", "c.yaml");
+  EXPECT_EQ(one.analysis.omega, std::vector<double>{0.7});
+}
+
+TEST(CaseFile, ShippedCaseFilesParse) {
+  for (const char* rel : {"hulls/box-100x20x5/box-100x20x5.yaml", "hulls/north-sea-barge/north-sea-barge.yaml",
+                          "hulls/wigley-1/wigley-1.yaml", "hulls/wigley-3/wigley-3.yaml"}) {
+    SCOPED_TRACE(rel);
+    const CaseFile c = read_case_file(std::filesystem::path(SEASTRIP_SOURCE_DIR) / rel);
+    EXPECT_GT(c.loading.draft, 0.0);
+    EXPECT_TRUE(std::filesystem::exists(c.hull.mesh.empty() ? c.hull.offsets : c.hull.mesh));
+  }
+  const CaseFile box = read_case_file(std::filesystem::path(SEASTRIP_SOURCE_DIR) / "hulls/box-100x20x5/box-100x20x5.yaml");
+  ASSERT_EQ(box.analysis.omega.size(), 96u);
+  EXPECT_NEAR(box.analysis.omega.front(), 0.1, 1e-12);
+  EXPECT_NEAR(box.analysis.omega.back(), 2.0, 1e-12);
+  EXPECT_EQ(box.analysis.headings_deg, (std::vector<double>{180, 90}));
+  EXPECT_EQ(box.analysis.strips.count, 40);
+}
+
+// ------------------------------------------------------------ bad input
+
+struct BadCase {
+  const char* name;
+  const char* yaml;
+  const char* location;           // "line N" (the YAML line of the offending node)
+  std::vector<const char*> words; // all in the message: the field, what was expected
+};
+
+class CaseFileErrors : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CaseFileErrors, NameFileLineAndField) {
+  const BadCase& c = GetParam();
+  const InputError e = expect_input_error([&] { parse_case(c.yaml, "cases/bad.yaml"); });
+  EXPECT_EQ(e.source(), "cases/bad.yaml");
+  EXPECT_EQ(e.location(), c.location) << e.what();
+  for (const char* w : c.words) EXPECT_TRUE(contains(e.message(), w)) << "'" << w << "' not in: " << e.what();
+  // what() is what reaches stderr: all three parts in it.
+  EXPECT_TRUE(contains(e.what(), "cases/bad.yaml")) << e.what();
+}
+
+const std::string known_top = "name, hull, loading, environment, analysis, points";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CaseFileErrors,
+    ::testing::Values(
+        BadCase{"UnknownTopLevelKey", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nhul: 3\n", "line 3",
+                {"unknown key 'hul'", "name, hull, loading, environment, analysis, points"}},
+        BadCase{"UnknownNestedKey", "hull: {mesh: a.stl}\nloading:\n  draft: 1\n  kg: 1\n  drafts: 2\n", "line 5",
+                {"loading.drafts", "unknown key 'drafts'", "draft, trim_deg, kg, lcg, mass, gyration"}},
+        BadCase{"UnknownAnalysisKey", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  omegas: 1\n",
+                "line 4", {"'omegas'", "method", "strips", "omega", "headings_deg", "speeds", "roll_damping"}},
+        BadCase{"DraftNotANumber", "hull: {mesh: a.stl}\nloading:\n  kg: 1\n  draft: abc\n", "line 4",
+                {"loading.draft", "expected a number", "'abc'"}},
+        BadCase{"DraftWithUnit", "hull: {mesh: a.stl}\nloading: {draft: 5m, kg: 1}\n", "line 2",
+                {"loading.draft", "'5m'"}},
+        BadCase{"DraftZero", "hull: {mesh: a.stl}\nloading:\n  draft: 0\n  kg: 1\n", "line 3",
+                {"loading.draft", "positive"}},
+        BadCase{"DraftNegative", "hull: {mesh: a.stl}\nloading:\n  draft: -2.5\n  kg: 1\n", "line 3",
+                {"loading.draft", "positive", "-2.5"}},
+        BadCase{"DraftNan", "hull: {mesh: a.stl}\nloading:\n  draft: .nan\n  kg: 1\n", "line 3",
+                {"loading.draft", "finite"}},
+        BadCase{"DraftInf", "hull: {mesh: a.stl}\nloading:\n  draft: .inf\n  kg: 1\n", "line 3",
+                {"loading.draft", "finite"}},
+        BadCase{"DraftIsAList", "hull: {mesh: a.stl}\nloading:\n  draft: [1, 2]\n  kg: 1\n", "line 3",
+                {"loading.draft", "expected a number"}},
+        BadCase{"DraftMissing", "hull: {mesh: a.stl}\nloading:\n  kg: 1\n", "line 3", {"loading.draft", "missing"}},
+        BadCase{"KgMissing", "hull: {mesh: a.stl}\nloading:\n  draft: 1\n", "line 3", {"loading.kg", "missing"}},
+        BadCase{"LoadingNotAMapping", "hull: {mesh: a.stl}\nloading: 5\n", "line 2", {"loading", "mapping"}},
+        BadCase{"HullMissing", "loading: {draft: 1, kg: 1}\n", "line 1", {"hull", "mesh", "offsets"}},
+        BadCase{"HullBothMeshAndOffsets", "hull:\n  mesh: a.stl\n  offsets: a.offsets\nloading: {draft: 1, kg: 1}\n",
+                "line 2", {"exactly one of 'mesh' and 'offsets'"}},
+        BadCase{"HullMeshIsAList", "hull:\n  mesh: [a.stl]\nloading: {draft: 1, kg: 1}\n", "line 2",
+                {"hull.mesh", "text"}},
+        BadCase{"ScaleNegative", "hull:\n  mesh: a.stl\n  scale: -1\nloading: {draft: 1, kg: 1}\n", "line 3",
+                {"hull.scale", "positive"}},
+        BadCase{"OffsetsFormatUnknown", "hull:\n  offsets: a.txt\n  offsets_format: wamit\nloading: {draft: 1, kg: 1}\n",
+                "line 3", {"hull.offsets_format", "seastrip, pdstrip", "'wamit'"}},
+        BadCase{"MethodUnknown", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  method: frank\n",
+                "line 4", {"analysis.method", "halfcircle, lewis, closefit", "'frank'"}},
+        BadCase{"StripsNotWhole", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  strips: 2.5\n",
+                "line 4", {"analysis.strips", "whole number"}},
+        BadCase{"StripsZero", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  strips: 0\n", "line 4",
+                {"analysis.strips", ">= 1"}},
+        BadCase{"OmegaGridMissingCount",
+                "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  omega: {from: 0.1, to: 2}\n", "line 4",
+                {"analysis.omega", "'count'"}},
+        BadCase{"OmegaGridUnknownKey",
+                "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  omega: {from: 0.1, to: 2, n: 3}\n",
+                "line 4", {"analysis.omega.n", "from, to, count"}},
+        BadCase{"OmegaGridBackwards",
+                "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  omega: {from: 2, to: 1, count: 3}\n",
+                "line 4", {"analysis.omega.to", "must exceed"}},
+        BadCase{"OmegaListNotIncreasing",
+                "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  omega: [0.5, 0.4]\n", "line 4",
+                {"analysis.omega", "increase"}},
+        BadCase{"OmegaListNegative",
+                "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  omega: [-0.5, 0.4]\n", "line 4",
+                {"analysis.omega[0]", "positive"}},
+        BadCase{"OmegaListWrongType",
+                "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  omega: [0.5, fast]\n", "line 4",
+                {"analysis.omega[1]", "'fast'"}},
+        BadCase{"SpeedNegative", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  speeds: [1, -1]\n",
+                "line 4", {"analysis.speeds", ">= 0"}},
+        BadCase{"RollDampingTooLarge",
+                "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  roll_damping: {critical_fraction: 1.5}\n",
+                "line 4", {"analysis.roll_damping.critical_fraction", "below 1"}},
+        BadCase{"TrimTooLarge", "hull: {mesh: a.stl}\nloading:\n  draft: 1\n  kg: 1\n  trim_deg: 45\n", "line 5",
+                {"loading.trim_deg", "small angle"}},
+        BadCase{"GyrationUnknownKey", "hull: {mesh: a.stl}\nloading:\n  draft: 1\n  kg: 1\n  gyration: {heave: 1}\n",
+                "line 5", {"loading.gyration.heave", "roll, pitch, yaw"}},
+        BadCase{"EnvironmentDepthWord", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nenvironment:\n  depth: shallow\n",
+                "line 4", {"environment.depth", "'shallow'"}},
+        BadCase{"EnvironmentRhoZero", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nenvironment:\n  rho: 0\n",
+                "line 4", {"environment.rho", "positive"}},
+        BadCase{"PointMissingZ", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\npoints:\n  - {x: 1, y: 2}\n",
+                "line 4", {"points[0].z", "missing"}},
+        BadCase{"PointsNotAList", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\npoints: 3\n", "line 3",
+                {"points", "list"}},
+        BadCase{"TopLevelIsAList", "- hull\n- loading\n", "line 1", {"mapping"}},
+        // The flow map opened on line 1 is found unterminated on line 2.
+        BadCase{"InvalidYaml", "hull: {mesh: a.stl\nloading: [1, 2\n", "line 2", {"not valid YAML"}},
+        BadCase{"InvalidYamlIndentation", "hull:\n  mesh: a.stl\n loading: 1\n", "line 3", {"not valid YAML"}}),
+    [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(CaseFile, EmptyFileIsAnInputError) {
+  for (const char* yaml : {"", "\n\n", "# just a comment\n"}) {
+    const InputError e = expect_input_error([&] { parse_case(yaml, "empty.yaml"); });
+    EXPECT_EQ(e.source(), "empty.yaml");
+    EXPECT_TRUE(contains(e.message(), "empty")) << e.what();
+  }
+}
+
+TEST(CaseFile, MissingFileAndDirectory) {
+  TempDir dir;
+  const auto missing = dir / "missing.yaml";
+  InputError e = expect_input_error([&] { read_case_file(missing); });
+  EXPECT_EQ(e.source(), missing.string());
+  EXPECT_TRUE(contains(e.message(), "no such case file")) << e.what();
+  // A directory given as the case file is not "empty".
+  e = expect_input_error([&] { read_case_file(dir.path()); });
+  EXPECT_EQ(e.source(), dir.path().string());
+  EXPECT_TRUE(contains(e.message(), "directory")) << e.what();
+}
+
+TEST(CaseFile, ReadFromDiskNamesThePath) {
+  TempDir dir;
+  const auto path = dir.write("bad.yaml", "hull: {mesh: a.stl}\nloading:\n  draft: abc\n  kg: 1\n");
+  const InputError e = expect_input_error([&] { read_case_file(path); });
+  EXPECT_EQ(e.source(), path.string());
+  EXPECT_EQ(e.location(), "line 3");
+}
+
+// Bad geometry reaches the user as an InputError too, through prepare_case.
+class PreparedBox : public ::testing::Test {
+ protected:
+  void SetUp() override { write_mesh(dir / "box.stl", box_barge(100.0, 20.0, 10.0, 4, 2, 2)); }
+  PreparedCase prepare(const std::string& loading) {
+    return prepare_case(read_case_file(dir.write("case.yaml", "hull: {mesh: box.stl}\nloading: " + loading + "\n")));
+  }
+  TempDir dir;
+};
+
+TEST_F(PreparedBox, DraftAboveTheHull) {
+  const InputError e = expect_input_error([&] { prepare("{draft: 10.5, kg: 5}"); });
+  EXPECT_EQ(e.source(), (dir / "case.yaml").string());
+  EXPECT_EQ(e.location(), "loading");
+  EXPECT_TRUE(contains(e.message(), "above the top of the hull")) << e.what();
+  EXPECT_TRUE(contains(e.message(), "10.5")) << e.what();
+  // Just below the deck it floats, with nearly the whole box displaced.
+  EXPECT_NEAR(prepare("{draft: 9.99, kg: 5}").from_mesh.volume, 19980.0, 1e-6);
+  // At the deck exactly the waterplane is the deck itself: either answer is
+  // acceptable (awash, or an error saying so), a crash or another exception is not.
+  try {
+    EXPECT_NEAR(prepare("{draft: 10, kg: 5}").from_mesh.volume, 20000.0, 1e-6);
+  } catch (const InputError& awash) {
+    EXPECT_EQ(awash.source(), (dir / "case.yaml").string());
+  }
+}
+
+TEST_F(PreparedBox, MissingMeshNamesTheMeshFile) {
+  write_mesh(dir / "box.stl", box_barge(1, 1, 1));
+  std::filesystem::remove(dir / "box.stl");
+  const InputError e = expect_input_error([&] { prepare("{draft: 5, kg: 5}"); });
+  EXPECT_EQ(e.source(), (dir / "box.stl").string());
+  EXPECT_TRUE(contains(e.message(), "no such mesh file")) << e.what();
+}
+
+TEST_F(PreparedBox, ValidCaseGivesTheBox) {
+  const PreparedCase pc = prepare("{draft: 5, kg: 5}");
+  EXPECT_NEAR(pc.from_mesh.volume, 10000.0, 1e-6);
+  EXPECT_TRUE(pc.hull.report.closed());
+}
+
+}  // namespace
+}  // namespace seastrip::io
