@@ -259,6 +259,12 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
   Eigen::MatrixXcd A_s = Eigen::MatrixXcd::Zero(P, P), A_a = Eigen::MatrixXcd::Zero(P, P);
   Eigen::MatrixXcd pot_s = Eigen::MatrixXcd::Zero(N, P), pot_a = Eigen::MatrixXcd::Zero(N, P);
   std::vector<WaveEndpoint> ends(sec.ends_.size());
+  // e^v = e^{K (z + i y)} e^{K (zeta - i eta)}: one complex exponential per point
+  // instead of one per pair (both factors have modulus <= 1).
+  std::vector<cd> end_factor(sec.ends_.size());
+  for (std::size_t e = 0; e < ends.size(); ++e) {
+    end_factor[e] = std::exp(K * cd(sec.ends_[e].y(), -sec.ends_[e].x()));
+  }
   for (Index f = 0; f < P; ++f) {
     const Point2& p = sec.mid_[static_cast<std::size_t>(f)];
     const Point2& n = sec.normal_[static_cast<std::size_t>(f)];
@@ -267,7 +273,11 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
     for (int m = 0; m < 2; ++m) {
       const Point2 pm = m == 0 ? p : mirror(p);
       const double sign = m == 0 ? 1.0 : -1.0;
-      for (std::size_t e = 0; e < ends.size(); ++e) ends[e] = wave_endpoint(pm, sec.ends_[e], K);
+      const cd field_factor = std::exp(K * cd(pm.y(), pm.x()));
+      for (std::size_t e = 0; e < ends.size(); ++e) {
+        const Point2& q = sec.ends_[e];
+        ends[e] = wave_endpoint(K * cd(pm.y() + q.y(), pm.x() - q.x()), field_factor * end_factor[e]);
+      }
       for (Index j = 0; j < P; ++j) {
         const auto& pe = sec.panel_end_[static_cast<std::size_t>(j)];
         const GreenValue g = wave_panel_integral(ends[static_cast<std::size_t>(pe[0])], ends[static_cast<std::size_t>(pe[1])],

@@ -1,5 +1,6 @@
 #include "seastrip/section/exponential_integral.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -16,18 +17,43 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 // sum is ~eps e^{|z|}, while |E1(z)| ~ e^{-Re z}/|z|: the relative error grows like
 // eps e^{|z| + Re z}. Harmless in the left half plane (no cancellation at all on the
 // negative real axis, where all terms add up), ruinous for large Re z > 0.
-cd e1_series(cd z) {
+// 1/n for the series, so that its loop has no divisions.
+constexpr int max_series_terms = 160;
+constexpr auto inverse_integers = [] {
+  std::array<double, max_series_terms + 1> inv{};
+  for (int n = 1; n <= max_series_terms; ++n) inv[static_cast<std::size_t>(n)] = 1.0 / n;
+  return inv;
+}();
+
+// Complex reciprocal without the overflow-guarded division of the runtime
+// (__divdc3 costs as much as the rest of a series step); the callers' arguments
+// stay within 1e-100 < |w| < 1e100.
+cd reciprocal(cd w) {
+  const double n = std::norm(w);
+  return {w.real() / n, -w.imag() / n};
+}
+
+// ln z via the squared modulus: as std::log(z) (same branch, same signed-zero
+// rule through atan2) without hypot, for |z| < 1e150.
+cd fast_log(cd z) { return {0.5 * std::log(std::norm(z)), std::atan2(z.imag(), z.real())}; }
+
+// sum_{n>=1} (-z)^n / (n n!), the non-logarithmic part of the series. At most
+// ~|z| e + 40 terms: 60 in the series region for |z| <= 8, 150 at |z| = 50.
+cd e1_series_sum(cd z) {
   cd term = 1.0;
   cd sum = 0.0;
   const cd minus_z = -z;
-  for (int n = 1; n < 1000; ++n) {
-    term *= minus_z / static_cast<double>(n);
-    const cd c = term / static_cast<double>(n);
+  constexpr double tol2 = 0.0625 * eps * eps;
+  for (std::size_t n = 1; n <= max_series_terms; ++n) {
+    term *= minus_z * inverse_integers[n];
+    const cd c = term * inverse_integers[n];
     sum += c;
-    if (std::abs(c) <= 0.25 * eps * std::abs(sum)) break;
+    if (std::norm(c) <= tol2 * std::norm(sum)) break;
   }
-  return -euler_gamma - std::log(z) - sum;
+  return sum;
 }
+
+cd e1_series(cd z) { return -euler_gamma - fast_log(z) - e1_series_sum(z); }
 
 // Continued fraction (A&S 5.1.22, even contraction) for e^z E1(z):
 //   e^z E1(z) = 1/(z+1 - 1^2/(z+3 - 2^2/(z+5 - ...))),
@@ -36,22 +62,22 @@ cd e1_series(cd z) {
 // axis and ever more slowly towards it (the approximants then oscillate), and not at
 // all on the cut itself.
 cd scaled_e1_continued_fraction(cd z) {
-  constexpr double tiny = 1e-300;
+  constexpr double tiny = 1e-100;  // Lentz's guard against zero denominators
   cd b = z + 1.0;
   cd c = 1.0 / tiny;
-  cd d = 1.0 / b;
+  cd d = reciprocal(b);
   cd h = d;
   for (int i = 1; i < 5000; ++i) {
     const double an = -static_cast<double>(i) * static_cast<double>(i);
     b += 2.0;
     d = an * d + b;
-    if (std::abs(d) < tiny) d = tiny;
-    d = 1.0 / d;
-    c = b + an / c;
-    if (std::abs(c) < tiny) c = tiny;
+    if (std::norm(d) < tiny * tiny) d = tiny;
+    d = reciprocal(d);
+    c = b + an * reciprocal(c);
+    if (std::norm(c) < tiny * tiny) c = tiny;
     const cd delta = c * d;
     h *= delta;
-    if (std::abs(delta - 1.0) <= eps) break;
+    if (std::norm(delta - 1.0) <= eps * eps) break;
   }
   return h;
 }
@@ -63,17 +89,17 @@ cd scaled_e1_continued_fraction(cd z) {
 // relative to e^z E1(z) ~ 1/z there, but is the whole imaginary part of E1 on the
 // cut (E1(-x +- i0) = -Ei(x) -+ i pi), so it is added back in that sector.
 cd scaled_e1_asymptotic(cd z) {
-  const cd u = 1.0 / z;
+  const cd u = reciprocal(z);
   cd term = u;
   cd sum = u;
-  double last = std::abs(term);
+  double last = std::norm(term);
   for (int n = 1; n < 200; ++n) {
     term *= -static_cast<double>(n) * u;
-    const double size = std::abs(term);
+    const double size = std::norm(term);
     if (size > last) break;  // past the smallest term
     sum += term;
     last = size;
-    if (size <= 0.25 * eps * std::abs(sum)) break;
+    if (size <= 0.0625 * eps * eps * std::norm(sum)) break;
   }
   return sum;
 }
@@ -87,15 +113,13 @@ constexpr double asymptotic_radius = 50.0;
 // exactly where the fraction is slow (and useless on the cut). The fraction
 // everywhere else, where it needs at most a few hundred steps (worst just outside
 // that parabola at large |z|; see the test's iteration check).
-bool use_series(cd z) {
-  const double r = std::abs(z);
-  if (r + z.real() <= 4.5) return true;   // includes all of |z| <= 2.25
-  return false;
-}
+bool use_series(cd z) { return std::sqrt(std::norm(z)) + z.real() <= 4.5; }  // includes all of |z| <= 2.25
+
+cd stokes_term(cd z, cd exp_z) { return (std::signbit(z.imag()) ? -1.0 : 1.0) * cd(0.0, std::numbers::pi) * exp_z; }
 
 cd scaled_large(cd z) {
   cd value = scaled_e1_asymptotic(z);
-  if (use_series(z)) value -= (std::signbit(z.imag()) ? -1.0 : 1.0) * cd(0.0, std::numbers::pi) * std::exp(z);
+  if (use_series(z)) value -= stokes_term(z, std::exp(z));
   return value;
 }
 
@@ -103,7 +127,7 @@ cd scaled_large(cd z) {
 
 cd exponential_integral_e1(cd z) {
   if (z == cd(0.0, 0.0)) return {std::numeric_limits<double>::infinity(), 0.0};
-  if (std::abs(z) > asymptotic_radius) {
+  if (std::norm(z) > asymptotic_radius * asymptotic_radius) {
     // e^{-z} times the asymptotic sum, but the Stokes term separately so that it
     // stays exactly -+ i pi on the cut instead of picking up e^{-z} e^{z} rounding.
     cd value = std::exp(-z) * scaled_e1_asymptotic(z);
@@ -116,9 +140,28 @@ cd exponential_integral_e1(cd z) {
 
 cd scaled_exponential_integral_e1(cd z) {
   if (z == cd(0.0, 0.0)) return {std::numeric_limits<double>::infinity(), 0.0};
-  if (std::abs(z) > asymptotic_radius) return scaled_large(z);
+  if (std::norm(z) > asymptotic_radius * asymptotic_radius) return scaled_large(z);
   if (use_series(z)) return std::exp(z) * e1_series(z);
   return scaled_e1_continued_fraction(z);
+}
+
+ExponentialIntegralParts exponential_integral_parts(cd z) { return exponential_integral_parts(z, std::exp(z)); }
+
+ExponentialIntegralParts exponential_integral_parts(cd z, cd exp_z) {
+  ExponentialIntegralParts p;
+  p.exp_z = exp_z;
+  if (std::norm(z) > asymptotic_radius * asymptotic_radius) {
+    p.log_z = std::log(z);
+    p.scaled = scaled_e1_asymptotic(z);
+    if (use_series(z)) p.scaled -= stokes_term(z, p.exp_z);
+  } else if (z == cd(0.0, 0.0)) {
+    p.log_z = {-std::numeric_limits<double>::infinity(), 0.0};
+    p.scaled = {std::numeric_limits<double>::infinity(), 0.0};
+  } else {
+    p.log_z = fast_log(z);
+    p.scaled = use_series(z) ? p.exp_z * (-euler_gamma - p.log_z - e1_series_sum(z)) : scaled_e1_continued_fraction(z);
+  }
+  return p;
 }
 
 }  // namespace seastrip

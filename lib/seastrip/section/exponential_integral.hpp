@@ -22,4 +22,17 @@ std::complex<double> exponential_integral_e1(std::complex<double> z);
 // for large |z| where e^z and E1(z) separately over/underflow.
 std::complex<double> scaled_exponential_integral_e1(std::complex<double> z);
 
+// e^z E1(z), e^z and ln z from one evaluation: what the Green function needs per
+// panel end (green_function.cpp), without computing the logarithm and the
+// exponential twice.
+struct ExponentialIntegralParts {
+  std::complex<double> scaled;  // e^z E1(z)
+  std::complex<double> exp_z;   // e^z
+  std::complex<double> log_z;   // ln z, principal branch
+};
+ExponentialIntegralParts exponential_integral_parts(std::complex<double> z);
+// The same with e^z supplied by the caller (the Green function gets it as a
+// product of per-point factors, without a complex exp per pair).
+ExponentialIntegralParts exponential_integral_parts(std::complex<double> z, std::complex<double> exp_z);
+
 }  // namespace seastrip

@@ -78,24 +78,29 @@ RankinePanel rankine_panel_integral(const Point2& field, const Point2& a, const 
 
 WaveEndpoint wave_endpoint(const Point2& field, const Point2& end, double K) {
   const cd v = scaled_argument(field, end, K);
+  return wave_endpoint(v, std::exp(v));
+}
+
+WaveEndpoint wave_endpoint(cd v, cd exp_v) {
+  v.imag(v.imag() + 0.0);  // -0 -> +0, see scaled_argument
   if (v == cd(0.0, 0.0)) {
     constexpr double euler_gamma = 0.577215664901532860606512090082402431;
     constexpr double inf = std::numeric_limits<double>::infinity();
     return {cd(-euler_gamma, 0.0), cd(inf, 0.0), cd(1.0, 0.0)};
   }
-  const cd s = scaled_exponential_integral_e1(v);  // e^v E1(v)
-  const cd ev = std::exp(v);
+  const ExponentialIntegralParts e = exponential_integral_parts(v, exp_v);
   const cd branch = sgn_imag(v) * i_pi;
-  return {s + std::log(v) + branch * (ev - 1.0), s + branch * ev, ev};
+  return {e.scaled + e.log_z + branch * (e.exp_z - 1.0), e.scaled + branch * e.exp_z, e.exp_z};
 }
 
 GreenValue wave_panel_integral(const WaveEndpoint& a, const WaveEndpoint& b, const Point2& tangent,
                                double K) {
-  // w(s) = w_a + s c along the panel with c = t_z - i t_y, so ds = dv / (K c).
-  const cd c(tangent.y(), -tangent.x());
-  const cd d_phi = (b.phi - a.phi) / c;
-  const cd d_h = (b.h - a.h) / c;
-  const cd d_exp = (b.exp_v - a.exp_v) / c;
+  // w(s) = w_a + s c along the panel with c = t_z - i t_y, so ds = dv / (K c);
+  // |c| = 1, so 1/c = conj(c).
+  const cd inv_c(tangent.y(), tangent.x());
+  const cd d_phi = (b.phi - a.phi) * inv_c;
+  const cd d_h = (b.h - a.h) * inv_c;
+  const cd d_exp = (b.exp_v - a.exp_v) * inv_c;
   GreenValue g;
   g.value = cd(-2.0 * d_phi.real() / K, 2.0 * pi * d_exp.real() / K);
   g.d_dz = cd(-2.0 * d_h.real(), 2.0 * pi * d_exp.real());

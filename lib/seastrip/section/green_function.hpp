@@ -73,6 +73,9 @@ struct WaveEndpoint {
   std::complex<double> exp_v{};
 };
 WaveEndpoint wave_endpoint(const Point2& field, const Point2& end, double K);
+// The same from v = K w and e^v, for callers that have e^v as the product
+// e^{K (z + i y)} e^{K (zeta - i eta)} of per-point factors.
+WaveEndpoint wave_endpoint(std::complex<double> v, std::complex<double> exp_v);
 
 // The wave part of a panel integral, int_a^b (G - ln r + ln r') ds, and its
 // gradient, from the two panel ends (unit tangent t = (b - a)/|b - a|).

@@ -1,0 +1,73 @@
+// Frank close-fit: one section at 100 frequencies, the unit of work of a strip
+// theory run (cost per section-frequency = time per iteration / 100).
+// PDStrip spends ~2.7 ms per section-frequency; the target is < 0.13 ms.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "seastrip/section/close_fit.hpp"
+
+namespace {
+
+using namespace seastrip;
+
+Section semicircle() {
+  std::vector<Point2> half;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = 0.5 * std::numbers::pi * k / 200;
+    half.emplace_back(std::sin(t), -std::cos(t));
+  }
+  half.back() = Point2(1.0, 0.0);
+  return section_from_port_half(half);
+}
+
+std::vector<double> frequencies() {
+  std::vector<double> omega;
+  const Environment env;
+  for (int k = 0; k < 100; ++k) omega.push_back(std::sqrt((0.05 + 2.95 * k / 99.0) * env.g));
+  return omega;
+}
+
+// Panelling once per section (as the strip engine does), then radiation
+// coefficients and the beam-sea wave force at every frequency.
+void BM_CloseFitSection100Frequencies(benchmark::State& state) {
+  CloseFitOptions options;
+  options.panels = static_cast<int>(state.range(0));
+  const CloseFit cf(options);
+  const Section s = semicircle();
+  const Environment env;
+  const auto omega = frequencies();
+  for (auto _ : state) {
+    const auto panels = cf.prepare(s);
+    for (double w : omega) {
+      const auto sol = cf.solve(panels, w, env);
+      benchmark::DoNotOptimize(sol->coefficients().b33);
+      benchmark::DoNotOptimize(sol->wave_force(0.5 * std::numbers::pi));
+    }
+  }
+  // items_per_second = section-frequencies per second; its inverse is the cost.
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(omega.size()));
+}
+BENCHMARK(BM_CloseFitSection100Frequencies)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+
+// The same through the generic SectionModel interface, which panels the section
+// again at every call.
+void BM_CloseFitInterface100Frequencies(benchmark::State& state) {
+  CloseFitOptions options;
+  options.panels = static_cast<int>(state.range(0));
+  const CloseFit cf(options);
+  const SectionModel& model = cf;
+  const Section s = semicircle();
+  const Environment env;
+  const auto omega = frequencies();
+  for (auto _ : state) {
+    for (double w : omega) benchmark::DoNotOptimize(model.solve(s, w, env)->coefficients().a33);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(omega.size()));
+}
+BENCHMARK(BM_CloseFitInterface100Frequencies)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+
+}  // namespace
