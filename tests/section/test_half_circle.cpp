@@ -139,5 +139,18 @@ TEST(HalfCircle, BoxFroudeKrylovByDirectIntegration) {
   EXPECT_NEAR(f2.real(), 0.0, 1e-9);
 }
 
+// Forward speed: Morison's acceleration becomes omega_e omega_0 e^{k_0 z}
+// (strip oscillating at omega_e in a wave of omega_0), FK uses k_0 only.
+TEST(HalfCircle, ForwardSpeedSplit) {
+  const Environment env;
+  const HalfCircleSectionModel model;
+  const auto s = model.solve(10.0, 4.0, 0.6, env);
+  const double w0 = 0.8, k0 = w0 * w0 / env.g;
+  const SectionWaveForce f = s->wave_force_at_speed(pi, w0);
+  EXPECT_NEAR(f.froude_krylov[1].real(), 77456.909, 1e-3);  // as at omega = 0.8 above
+  EXPECT_NEAR(f.diffraction[1].real(), -40251.656 * 0.6 * 0.8 * std::exp(-2.0 * k0), 1e-3);
+  EXPECT_EQ(s->wave_force_at_speed(2.0, 0.6).total()[1], s->wave_force(2.0).total()[1]);
+}
+
 }  // namespace
 }  // namespace seastrip

@@ -153,3 +153,31 @@ TEST(LewisWaveForce, ThroughTheSectionInterface) {
 
 }  // namespace
 }  // namespace seastrip
+
+namespace seastrip {
+namespace {
+
+// Forward speed (STF): the radiation potentials at the encounter frequency,
+// the incident wave at its own. At omega_0 = omega_e it is the zero-speed force;
+// the Froude-Krylov part depends on the wave only; the diffraction part is
+// omega_e omega_0 rho int phi_j(omega_e) (...) ds, so doubling omega_e at the same
+// potentials would double it: checked through the half-circle, whose added
+// mass does not depend on frequency, and the Lewis FK.
+TEST(LewisWaveForce, ForwardSpeedSplit) {
+  const Environment env;
+  const LewisSectionModel model;
+  const LewisForm f = fit_lewis_form(12.0, 5.0, 0.92);
+  const auto at_e = model.solve(f, 0.6, env), at_0 = model.solve(f, 0.9, env);
+  for (double beta : {pi, 2.5, pi / 2.0}) {
+    const SectionWaveForce same = at_e->wave_force_at_speed(beta, 0.6), zero = at_e->wave_force(beta);
+    const SectionWaveForce speed = at_e->wave_force_at_speed(beta, 0.9), ref = at_0->wave_force(beta);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(same.total()[j], zero.total()[j]);
+      EXPECT_LT(std::abs(speed.froude_krylov[j] - ref.froude_krylov[j]), 1e-9 * std::abs(ref.froude_krylov[1]));
+    }
+    EXPECT_GT(std::abs(speed.diffraction[1] - ref.diffraction[1]), 1e-3 * std::abs(ref.diffraction[1]));
+  }
+}
+
+}  // namespace
+}  // namespace seastrip

@@ -29,7 +29,15 @@ class HalfCircleSolution final : public SectionSolution {
   const SectionCoefficients& coefficients() const override { return coefficients_; }
 
   SectionWaveForce wave_force(double heading_rad) const override {
-    const double omega = coefficients_.omega;
+    return wave_force_at_speed(heading_rad, coefficients_.omega);
+  }
+
+  // With forward speed the strip oscillates at omega_e = coefficients().omega and
+  // the wave has omega_0: the incident acceleration the strip feels is the
+  // rate of change at omega_e of the wave's velocity of amplitude omega_0 e^{k_0 z}.
+  SectionWaveForce wave_force_at_speed(double heading_rad, double wave_frequency) const override {
+    const double omega = wave_frequency;
+    const double omega_e = coefficients_.omega;
     const double k = omega * omega / env_.g;  // deep water
     const double sb = std::sin(heading_rad);
     const double q = k * sb;
@@ -52,9 +60,9 @@ class HalfCircleSolution final : public SectionSolution {
                          2.0 * I * rg * std::sin(q * b) * side_z;
     // Morison inertia (eqs. 3.48-3.51): added mass times the incident acceleration
     // at (y = 0, z = -T/2): vertical -omega^2 e^{kz} = -k g e^{kz}, horizontal
-    // i omega^2 sin(beta) e^{kz}.
-    f.diffraction[0] = coefficients_.a22 * I * omega * omega * sb * decay_half;
-    f.diffraction[1] = -coefficients_.a33 * k * env_.g * decay_half;
+    // i omega^2 sin(beta) e^{kz} (omega^2 -> omega_e omega_0 with speed).
+    f.diffraction[0] = coefficients_.a22 * I * omega_e * omega * sb * decay_half;
+    f.diffraction[1] = -coefficients_.a33 * omega_e * omega * decay_half;
     f.diffraction[2] = 0.0;
     return f;
   }

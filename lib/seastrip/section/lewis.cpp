@@ -427,11 +427,22 @@ class LewisSolution final : public SectionSolution {
   // Exact in beam seas (the 2D Haskind relation); for other headings it is STF's
   // slender-body approximation (2D diffraction potential at the wave frequency).
   SectionWaveForce wave_force(double heading_rad) const override {
-    const double omega = coefficients_.omega;
+    return wave_force_at_speed(heading_rad, coefficients_.omega);
+  }
+
+  // With forward speed (STF 1970 sec. 3) the radiation potentials are those of
+  // the encounter frequency omega_e = coefficients().omega and the incident wave
+  // has its own omega_0, k_0 = omega_0^2/g: the pressure of the diffraction
+  // potential oscillates at omega_e while its normal velocity comes from the
+  // wave, so omega^2 above becomes omega_e omega_0 (STF's rho omega_0 times their
+  // unit-displacement potential, i.e. omega_e times ours per unit velocity).
+  SectionWaveForce wave_force_at_speed(double heading_rad, double wave_frequency) const override {
+    const double omega = wave_frequency;
     const double k = omega * omega / env_.g;
     const double sb = std::sin(heading_rad);
     const double q = k * sb;
     const double rho = env_.rho;
+    const double factor = coefficients_.omega * omega * rho;
     SectionWaveForce f;
     for (const NodeData& n : nodes_) {
       for (const double side : {1.0, -1.0}) {
@@ -444,7 +455,7 @@ class LewisSolution final : public SectionSolution {
         f.froude_krylov[0] -= rho * env_.g * e * ny;
         f.froude_krylov[1] -= rho * env_.g * e * nz;
         f.froude_krylov[2] -= rho * env_.g * e * n4;
-        const cd w = omega * omega * rho * e * (nz - I * sb * ny);
+        const cd w = factor * e * (nz - I * sb * ny);
         f.diffraction[0] += w * phi2;
         f.diffraction[1] += w * phi3;
         f.diffraction[2] += w * phi4;
