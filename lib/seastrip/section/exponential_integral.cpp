@@ -40,17 +40,25 @@ cd fast_log(cd z) { return {0.5 * std::log(std::norm(z)), std::atan2(z.imag(), z
 // sum_{n>=1} (-z)^n / (n n!), the non-logarithmic part of the series. At most
 // ~|z| e + 40 terms: 60 in the series region for |z| <= 8, 150 at |z| = 50.
 cd e1_series_sum(cd z) {
-  cd term = 1.0;
-  cd sum = 0.0;
-  const cd minus_z = -z;
+  // Real arithmetic, two terms per convergence test: the loop is the hot spot of
+  // the close-fit solver (std::complex products carry NaN-recovery branches).
+  const double xr = -z.real(), xi = -z.imag();
+  double tr = 1.0, ti = 0.0;  // (-z)^n / n!
+  double sr = 0.0, si = 0.0;
   constexpr double tol2 = 0.0625 * eps * eps;
-  for (std::size_t n = 1; n <= max_series_terms; ++n) {
-    term *= minus_z * inverse_integers[n];
-    const cd c = term * inverse_integers[n];
-    sum += c;
-    if (std::norm(c) <= tol2 * std::norm(sum)) break;
+  for (std::size_t n = 1; n + 1 <= max_series_terms; n += 2) {
+    const double a = inverse_integers[n], b = inverse_integers[n + 1];
+    double ur = (tr * xr - ti * xi) * a, ui = (tr * xi + ti * xr) * a;
+    sr += ur * a;
+    si += ui * a;
+    tr = (ur * xr - ui * xi) * b;
+    ti = (ur * xi + ui * xr) * b;
+    const double cr = tr * b, ci = ti * b;
+    sr += cr;
+    si += ci;
+    if (cr * cr + ci * ci <= tol2 * (sr * sr + si * si)) break;
   }
-  return sum;
+  return {sr, si};
 }
 
 cd e1_series(cd z) { return -euler_gamma - fast_log(z) - e1_series_sum(z); }

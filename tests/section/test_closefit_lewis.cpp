@@ -1,0 +1,60 @@
+// Close-fit on exact Lewis contours against the Ursell-Tasai multipole solution
+// of the same forms (lewis.hpp): two independent methods on one geometry. The
+// issue asks for 1% over 0.05 <= omega^2 B/(2g) <= 3 for sway, heave and roll.
+// Tolerance: 1% of the mode's size max(|a|, |b|/omega) (the scale the multipole
+// truncation criterion uses), so that coefficients passing through zero (b22 at
+// low frequency, a44 of a nearly circular form) are held to the same absolute
+// standard as the rest. 96 close-fit panels on the half (0.1-0.3% discretisation
+// error on smooth forms, see the convergence table in the close-fit report);
+// Ursell-Tasai converged to ~1e-4.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "seastrip/section/close_fit.hpp"
+#include "seastrip/section/lewis.hpp"
+
+namespace {
+
+using namespace seastrip;
+
+TEST(CloseFitLewisCrossCheck, AgreesWithUrsellTasai) {
+  const Environment env{};
+  CloseFitOptions options;
+  options.panels = 96;
+  const CloseFit cf(options);
+  int forms = 0;
+  double worst = 0.0;
+  for (double b_over_t : {1.0, 2.0, 4.0}) {
+    for (double sigma : {0.6, 0.8, 0.95}) {
+      const double T = 1.0, B = b_over_t * T;
+      const LewisSigmaRange range = lewis_sigma_range(0.5 * b_over_t);
+      if (sigma <= range.min || sigma >= range.max) continue;
+      const LewisForm form = fit_lewis_form(B, T, sigma);
+      ASSERT_FALSE(form.adjusted);
+      ++forms;
+      const auto panels = cf.prepare(section_from_port_half(form.port_half(1200)));
+      for (double nd : {0.05, 0.2, 0.5, 1.0, 1.5, 2.0, 3.0}) {
+        const double omega = std::sqrt(nd * 2.0 * env.g / B);
+        const SectionCoefficients c = cf.solve(panels, omega, env)->coefficients();
+        const SectionCoefficients u = solve_ursell_tasai(form, omega, env).coefficients;
+        auto check = [&](const char* mode, double a, double b, double ua, double ub) {
+          const double scale = std::max(std::abs(ua), std::abs(ub) / omega);
+          const double ea = std::abs(a - ua) / scale, eb = std::abs(b - ub) / omega / scale;
+          worst = std::max({worst, ea, eb});
+          EXPECT_LT(ea, 0.01) << mode << " a, B/T " << b_over_t << " sigma " << sigma << " nd " << nd << ": " << a << " vs " << ua;
+          EXPECT_LT(eb, 0.01) << mode << " b, B/T " << b_over_t << " sigma " << sigma << " nd " << nd << ": " << b << " vs " << ub;
+        };
+        check("sway", c.a22, c.b22, u.a22, u.b22);
+        check("heave", c.a33, c.b33, u.a33, u.b33);
+        check("roll", c.a44, c.b44, u.a44, u.b44);
+      }
+    }
+  }
+  EXPECT_GE(forms, 6);
+  RecordProperty("worst", std::to_string(worst));
+}
+
+}  // namespace
