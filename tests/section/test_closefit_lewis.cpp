@@ -1,6 +1,7 @@
 // Close-fit on exact Lewis contours against the Ursell-Tasai multipole solution
 // of the same forms (lewis.hpp): two independent methods on one geometry. The
-// issue asks for 1% over 0.05 <= omega^2 B/(2g) <= 3 for sway, heave and roll.
+// issue asks for 1% over 0.05 <= omega^2 B/(2g) <= 3 for sway, heave and roll;
+// the sway-roll coupling and the wave forces are checked the same way.
 // Tolerance: 1% of the mode's size max(|a|, |b|/omega) (the scale the multipole
 // truncation criterion uses), so that coefficients passing through zero (b22 at
 // low frequency, a44 of a nearly circular form) are held to the same absolute
@@ -25,6 +26,8 @@ TEST(CloseFitLewisCrossCheck, AgreesWithUrsellTasai) {
   CloseFitOptions options;
   options.panels = 96;
   const CloseFit cf(options);
+  const LewisSectionModel lewis;
+  constexpr double pi = 3.14159265358979323846;
   int forms = 0;
   double worst = 0.0;
   for (double b_over_t : {1.0, 2.0, 4.0}) {
@@ -50,6 +53,25 @@ TEST(CloseFitLewisCrossCheck, AgreesWithUrsellTasai) {
         check("sway", c.a22, c.b22, u.a22, u.b22);
         check("heave", c.a33, c.b33, u.a33, u.b33);
         check("roll", c.a44, c.b44, u.a44, u.b44);
+        // Sway-roll coupling on the geometric mean of the two modes' scales.
+        const double s22 = std::max(std::abs(u.a22), std::abs(u.b22) / omega);
+        const double s44 = std::max(std::abs(u.a44), std::abs(u.b44) / omega);
+        const double s24 = std::sqrt(s22 * s44);
+        EXPECT_LT(std::abs(c.a24 - u.a24) / s24, 0.01) << "a24 B/T " << b_over_t << " sigma " << sigma << " nd " << nd;
+        EXPECT_LT(std::abs(c.b24 - u.b24) / omega / s24, 0.01) << "b24 B/T " << b_over_t << " sigma " << sigma << " nd " << nd;
+        // Wave forces (Froude-Krylov + STF diffraction, both methods) in beam and
+        // bow-quartering seas, on 1% of the mode's Froude-Krylov size.
+        const auto lewis_solution = lewis.solve(form, omega, env);
+        const auto close_fit_solution = cf.solve(panels, omega, env);
+        for (double beta : {0.5 * pi, 2.0 * pi / 3.0}) {
+          const auto f = close_fit_solution->wave_force(beta);
+          const auto l = lewis_solution->wave_force(beta);
+          for (int j = 0; j < 3; ++j) {
+            const double size = std::max(std::abs(l.froude_krylov[j]), std::abs(l.total()[j]));
+            EXPECT_LT(std::abs(f.total()[j] - l.total()[j]), 0.01 * size)
+                << "force " << j << " beta " << beta << " B/T " << b_over_t << " sigma " << sigma << " nd " << nd;
+          }
+        }
       }
     }
   }
