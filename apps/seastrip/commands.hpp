@@ -35,5 +35,6 @@ void add_sections_command(CLI::App& app);
 void add_barge_command(CLI::App& app);
 void add_section_command(CLI::App& app);
 void add_hull_command(CLI::App& app);
+void add_rao_command(CLI::App& app);  // `rao` and `coefficients`
 
 }  // namespace seastrip::cli

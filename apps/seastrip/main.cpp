@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   seastrip::cli::add_hydrostatics_command(app);
   seastrip::cli::add_sections_command(app);
   seastrip::cli::add_barge_command(app);
+  seastrip::cli::add_rao_command(app);
   seastrip::cli::add_hull_command(app);
   try {
     app.parse(argc, argv);

@@ -1,5 +1,9 @@
 #include "seastrip/io/json.hpp"
 
+#include <numbers>
+
+#include "seastrip/core/dof.hpp"
+
 namespace seastrip::io {
 
 nlohmann::json matrix_to_json(const Eigen::MatrixXd& m) {
@@ -82,6 +86,145 @@ nlohmann::json sections_json(const PreparedCase& pc) {
     strips.push_back(js);
   }
   return {{"name", pc.case_file.name}, {"strips", strips}, {"warnings", pc.warnings}};
+}
+
+SeakeepingInput seakeeping_input(const PreparedCase& pc) {
+  const CaseFile& c = pc.case_file;
+  SeakeepingInput in;
+  in.strips = pc.strips;
+  in.hydrostatics = pc.from_mesh;
+  in.gyration = c.loading.gyration;
+  in.environment = c.environment;
+  in.omega = c.analysis.omega;
+  for (double d : c.analysis.headings_deg) in.headings.push_back(d * std::numbers::pi / 180.0);
+  in.speeds = c.analysis.speeds;
+  in.roll_damping_fraction = c.analysis.roll_damping_critical_fraction;
+  for (const auto& p : c.points) in.points.push_back(p.position);
+  return in;
+}
+
+namespace {
+
+nlohmann::json common_axes(const PreparedCase& pc) {
+  const CaseFile& c = pc.case_file;
+  nlohmann::json dofs = nlohmann::json::array();
+  for (auto n : kDofNames) dofs.push_back(std::string(n));
+  return {{"name", c.name},
+          {"method", c.analysis.method},
+          {"omega", c.analysis.omega},
+          {"speeds", c.analysis.speeds},
+          {"headings_deg", c.analysis.headings_deg},
+          {"dofs", dofs}};
+}
+
+nlohmann::json mode_json(const NaturalMode& m) {
+  return {{"natural_frequency", m.frequency}, {"natural_period", m.period}, {"added", m.added},
+          {"damping_ratio", m.damping_ratio}, {"converged", m.converged}};
+}
+
+}  // namespace
+
+nlohmann::json coefficients_json(const PreparedCase& pc, const SeakeepingResult& r) {
+  nlohmann::json j = common_axes(pc);
+  j["mass"] = matrix_to_json(r.mass);
+  j["stiffness"] = matrix_to_json(r.stiffness);
+  j["extra_damping"] = matrix_to_json(r.extra_damping);
+  nlohmann::json am = nlohmann::json::array(), bm = nlohmann::json::array();
+  for (const auto& per_speed : r.radiation) {
+    nlohmann::json a = nlohmann::json::array(), b = nlohmann::json::array();
+    for (const auto& rad : per_speed) {
+      a.push_back(matrix_to_json(rad.added_mass));
+      b.push_back(matrix_to_json(rad.damping));
+    }
+    am.push_back(a);
+    bm.push_back(b);
+  }
+  j["added_mass"] = am;
+  j["damping"] = bm;
+  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
+  for (const auto& per_speed : r.excitation) {
+    nlohmann::json rs = nlohmann::json::array(), is = nlohmann::json::array();
+    for (const auto& per_heading : per_speed) {
+      nlohmann::json rh = nlohmann::json::array(), ih = nlohmann::json::array();
+      for (const auto& f : per_heading) {
+        const Vector6cd t = f.total();
+        nlohmann::json rv = nlohmann::json::array(), iv = nlohmann::json::array();
+        for (int d = 0; d < 6; ++d) {
+          rv.push_back(t(d).real());
+          iv.push_back(t(d).imag());
+        }
+        rh.push_back(rv);
+        ih.push_back(iv);
+      }
+      rs.push_back(rh);
+      is.push_back(ih);
+    }
+    re.push_back(rs);
+    im.push_back(is);
+  }
+  j["excitation_re"] = re;
+  j["excitation_im"] = im;
+  j["warnings"] = r.warnings;
+  return j;
+}
+
+nlohmann::json rao_json(const PreparedCase& pc, const SeakeepingResult& r) {
+  nlohmann::json j = common_axes(pc);
+  nlohmann::json amp = nlohmann::json::array(), ph = nlohmann::json::array(), we = nlohmann::json::array();
+  for (std::size_t s = 0; s < r.motion.size(); ++s) {
+    nlohmann::json as = nlohmann::json::array(), ps = nlohmann::json::array(), ws = nlohmann::json::array();
+    for (std::size_t b = 0; b < r.motion[s].size(); ++b) {
+      nlohmann::json ah = nlohmann::json::array(), phh = nlohmann::json::array();
+      for (const Vector6cd& x : r.motion[s][b]) {
+        nlohmann::json av = nlohmann::json::array(), pv = nlohmann::json::array();
+        for (int d = 0; d < 6; ++d) {
+          av.push_back(std::abs(x(d)));
+          pv.push_back(std::arg(x(d)));
+        }
+        ah.push_back(av);
+        phh.push_back(pv);
+      }
+      as.push_back(ah);
+      ps.push_back(phh);
+      ws.push_back(r.encounter_frequency[s][b]);
+    }
+    amp.push_back(as);
+    ph.push_back(ps);
+    we.push_back(ws);
+  }
+  j["amplitude"] = amp;
+  j["phase"] = ph;
+  j["encounter_frequency"] = we;
+  j["natural_modes"] = {{"heave", mode_json(r.heave)}, {"roll", mode_json(r.roll)}, {"pitch", mode_json(r.pitch)}};
+  j["extra_roll_damping"] = r.extra_damping(3, 3);
+  nlohmann::json points = nlohmann::json::array();
+  for (std::size_t p = 0; p < pc.case_file.points.size(); ++p) {
+    auto field = [&](auto member) {
+      nlohmann::json a = nlohmann::json::array();
+      for (std::size_t s = 0; s < r.points.size(); ++s) {
+        nlohmann::json as = nlohmann::json::array();
+        for (std::size_t b = 0; b < r.points[s].size(); ++b) {
+          nlohmann::json ah = nlohmann::json::array();
+          for (std::size_t w = 0; w < r.points[s][b].size(); ++w) {
+            const Eigen::Vector3cd& v = r.points[s][b][w][p].*member;
+            ah.push_back({std::abs(v.x()), std::abs(v.y()), std::abs(v.z())});
+          }
+          as.push_back(ah);
+        }
+        a.push_back(as);
+      }
+      return a;
+    };
+    const auto& mp = pc.case_file.points[p];
+    points.push_back({{"name", mp.name},
+                      {"position", {mp.position.x(), mp.position.y(), mp.position.z()}},
+                      {"motion_amplitude", field(&PointResponse::motion)},
+                      {"acceleration_amplitude", field(&PointResponse::acceleration)},
+                      {"felt_acceleration_amplitude", field(&PointResponse::felt_acceleration)}});
+  }
+  j["points"] = points;
+  j["warnings"] = r.warnings;
+  return j;
 }
 
 }  // namespace seastrip::io

@@ -7,6 +7,7 @@
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/geometry/section.hpp"
 #include "seastrip/io/hull_files.hpp"
+#include "seastrip/motion/seakeeping.hpp"
 
 namespace seastrip::io {
 
@@ -19,5 +20,16 @@ nlohmann::json matrix_to_json(const Eigen::MatrixXd& m);
 nlohmann::json hydrostatics_json(const PreparedCase& pc);
 // `seastrip sections`: one object per strip.
 nlohmann::json sections_json(const PreparedCase& pc);
+
+// The seakeeping input of a prepared case (strips, hydrostatics, the case's
+// frequencies, headings, speeds and points).
+SeakeepingInput seakeeping_input(const PreparedCase& pc);
+
+// `seastrip coefficients`: omega, speeds, headings_deg, mass, stiffness,
+// added_mass and damping [speed][omega][6][6], excitation_re/_im [speed][heading][omega][6].
+nlohmann::json coefficients_json(const PreparedCase& pc, const SeakeepingResult& r);
+// `seastrip rao`: omega, speeds, headings_deg, dofs, amplitude and phase
+// [speed][heading][omega][6], natural_modes, points.
+nlohmann::json rao_json(const PreparedCase& pc, const SeakeepingResult& r);
 
 }  // namespace seastrip::io

@@ -86,4 +86,8 @@ class SectionModel {
   virtual SectionCoefficients infinite_frequency(const Section& section, const Environment& env) const = 0;
 };
 
+// The section method of a run (`analysis.method`): "halfcircle", "lewis" or
+// "closefit", each with its default options. Throws Error for another name.
+std::unique_ptr<SectionModel> make_section_model(std::string_view method);
+
 }  // namespace seastrip

@@ -1,0 +1,177 @@
+// seastrip coefficients CASE / seastrip rao CASE: strip theory over a case's
+// frequencies, headings and speeds.
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+#include <numbers>
+
+#include "commands.hpp"
+#include "seastrip/core/dof.hpp"
+#include "seastrip/io/hull_files.hpp"
+#include "seastrip/io/json.hpp"
+#include "seastrip/io/text_table.hpp"
+#include "seastrip/section/section_model.hpp"
+
+namespace seastrip::cli {
+namespace {
+
+constexpr double deg = 180.0 / std::numbers::pi;
+
+struct Run {
+  io::PreparedCase pc;
+  SeakeepingResult result;
+};
+
+Run run(const std::string& case_path) {
+  io::PreparedCase pc = io::prepare_case(io::read_case_file(case_path));
+  const auto model = make_section_model(pc.case_file.analysis.method);
+  SeakeepingResult result = run_seakeeping(io::seakeeping_input(pc), *model);
+  return {std::move(pc), std::move(result)};
+}
+
+std::string natural_modes_text(const SeakeepingResult& r) {
+  io::TextTable t({"mode", "natural period [s]", "omega_n [rad/s]", "added / own inertia", "damping ratio"});
+  auto row = [&](const char* name, const NaturalMode& m, double own) {
+    if (m.frequency <= 0.0) {
+      t.add_row({name, "none (no restoring)", "-", "-", "-"});
+      return;
+    }
+    t.add_row({name, fmt::format("{:.3f}", m.period), fmt::format("{:.4f}", m.frequency),
+               fmt::format("{:.3f}", m.added / own), fmt::format("{:.4f}", m.damping_ratio)});
+  };
+  row("heave", r.heave, r.mass(2, 2));
+  row("roll", r.roll, r.mass(3, 3));
+  row("pitch", r.pitch, r.mass(4, 4));
+  return t.str();
+}
+
+std::string rao_text(const Run& run) {
+  const auto& c = run.pc.case_file;
+  const auto& r = run.result;
+  std::string out = fmt::format("{}: RAOs by strip theory, {} strips, {} sections; about G, per unit wave amplitude\n",
+                                c.name, run.pc.strips.size(), c.analysis.method);
+  out += "surge is strip theory's estimate (Froude-Krylov with 5% added mass), not a strip result\n\n";
+  out += natural_modes_text(r);
+  if (r.extra_damping(3, 3) > 0.0)
+    out += fmt::format("(roll includes {:.3g} of critical linear damping from the case file)\n",
+                       c.analysis.roll_damping_critical_fraction);
+  for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s)
+    for (std::size_t b = 0; b < c.analysis.headings_deg.size(); ++b) {
+      out += fmt::format("\nspeed {:.3g} m/s, heading {:.4g} deg (amplitude m/m or deg/m; phase deg, lead on the crest at the origin)\n",
+                         c.analysis.speeds[s], c.analysis.headings_deg[b]);
+      std::vector<std::string> header{"omega", "T [s]", "omega_e"};
+      for (auto n : kDofNames) {
+        header.push_back(std::string(n));
+        header.push_back("phase");
+      }
+      io::TextTable t(header);
+      for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
+        const double omega = c.analysis.omega[w];
+        std::vector<std::string> row{fmt::format("{:.4f}", omega), fmt::format("{:.2f}", 2 * std::numbers::pi / omega),
+                                     fmt::format("{:.4f}", r.encounter_frequency[s][b][w])};
+        const Vector6cd& x = r.motion[s][b][w];
+        for (int d = 0; d < 6; ++d) {
+          const double scale = is_rotation(d) ? deg : 1.0;
+          // Motions a symmetric hull cannot have in this heading come out at
+          // rounding level (1e-16); show them as zero without a phase.
+          if (std::abs(x(d)) < 1e-9) {
+            row.push_back("0");
+            row.push_back("-");
+            continue;
+          }
+          row.push_back(fmt::format("{:.4g}", std::abs(x(d)) * scale));
+          row.push_back(fmt::format("{:.1f}", std::arg(x(d)) * deg));
+        }
+        t.add_row(row);
+      }
+      out += t.str();
+    }
+  return out;
+}
+
+std::string rao_csv(const Run& run) {
+  const auto& c = run.pc.case_file;
+  std::vector<std::string> header{"speed", "heading_deg", "omega", "omega_e"};
+  for (auto n : kDofNames) {
+    header.push_back(std::string(n) + "_amplitude");
+    header.push_back(std::string(n) + "_phase_rad");
+  }
+  io::TextTable t(header);
+  for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s)
+    for (std::size_t b = 0; b < c.analysis.headings_deg.size(); ++b)
+      for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
+        std::vector<std::string> row{fmt::format("{}", c.analysis.speeds[s]), fmt::format("{}", c.analysis.headings_deg[b]),
+                                     fmt::format("{}", c.analysis.omega[w]),
+                                     fmt::format("{}", run.result.encounter_frequency[s][b][w])};
+        for (int d = 0; d < 6; ++d) {
+          row.push_back(fmt::format("{}", std::abs(run.result.motion[s][b][w](d))));
+          row.push_back(fmt::format("{}", std::arg(run.result.motion[s][b][w](d))));
+        }
+        t.add_row(row);
+      }
+  return t.csv();
+}
+
+std::string coefficients_text(const Run& run) {
+  const auto& c = run.pc.case_file;
+  const auto& r = run.result;
+  std::string out = fmt::format("{}: added mass and damping about G by strip theory ({} sections)\n\n", c.name,
+                                c.analysis.method);
+  for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s) {
+    out += fmt::format("speed {:.3g} m/s (omega = frequency of oscillation)\n", c.analysis.speeds[s]);
+    io::TextTable t({"omega", "A22", "B22", "A33", "B33", "A44", "B44", "A55", "B55", "A35", "B35", "A24", "A66"});
+    for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
+      const auto& m = r.radiation[s][w];
+      t.add_row({fmt::format("{:.4f}", c.analysis.omega[w]), fmt::format("{:.4e}", m.added_mass(1, 1)),
+                 fmt::format("{:.4e}", m.damping(1, 1)), fmt::format("{:.4e}", m.added_mass(2, 2)),
+                 fmt::format("{:.4e}", m.damping(2, 2)), fmt::format("{:.4e}", m.added_mass(3, 3)),
+                 fmt::format("{:.4e}", m.damping(3, 3)), fmt::format("{:.4e}", m.added_mass(4, 4)),
+                 fmt::format("{:.4e}", m.damping(4, 4)), fmt::format("{:.4e}", m.added_mass(2, 4)),
+                 fmt::format("{:.4e}", m.damping(2, 4)), fmt::format("{:.4e}", m.added_mass(1, 3)),
+                 fmt::format("{:.4e}", m.added_mass(5, 5))});
+    }
+    out += t.str() + "\n";
+  }
+  out += "units: A kg, kg m, kg m^2; B kg/s, kg m/s, kg m^2/s (translation, coupling, rotation)\n";
+  return out;
+}
+
+}  // namespace
+
+void add_rao_command(CLI::App& app) {
+  struct Options {
+    std::string case_path;
+    OutputOptions output;
+  };
+  {
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("rao", "Response amplitude operators of a case by strip theory");
+    cmd->add_option("case", opt->case_path, "Case file (YAML)")->required();
+    add_output_options(*cmd, opt->output, true);
+    cmd->callback([opt] {
+      const Run r = run(opt->case_path);
+      warn(r.pc.warnings);
+      warn(r.result.warnings);
+      switch (opt->output.format) {
+        case Format::json: emit(opt->output, to_text(io::rao_json(r.pc, r.result))); break;
+        case Format::csv: emit(opt->output, rao_csv(r)); break;
+        case Format::text: emit(opt->output, rao_text(r)); break;
+      }
+    });
+  }
+  {
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("coefficients", "Added mass, damping and wave excitation of a case");
+    cmd->add_option("case", opt->case_path, "Case file (YAML)")->required();
+    add_output_options(*cmd, opt->output);
+    cmd->callback([opt] {
+      const Run r = run(opt->case_path);
+      warn(r.pc.warnings);
+      warn(r.result.warnings);
+      emit(opt->output, opt->output.format == Format::json ? to_text(io::coefficients_json(r.pc, r.result))
+                                                           : coefficients_text(r));
+    });
+  }
+}
+
+}  // namespace seastrip::cli

@@ -1,0 +1,46 @@
+#pragma once
+// A whole seakeeping run: for every speed, heading and frequency of a case,
+// the ship's coefficients, wave excitation and motions, the natural modes and
+// the motions of given points. The one place the CLI's `coefficients` and
+// `rao` subcommands (and later exports) get their numbers from.
+
+#include <string>
+#include <vector>
+
+#include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/motion/motions.hpp"
+
+namespace seastrip {
+
+struct SeakeepingInput {
+  std::vector<Strip> strips;
+  Hydrostatics hydrostatics;      // stiffness and G
+  RadiiOfGyration gyration;
+  Environment environment;
+  std::vector<double> omega;      // wave frequencies [rad/s]
+  std::vector<double> headings;   // [rad]
+  std::vector<double> speeds;     // [m/s]
+  double roll_damping_fraction = 0.0;  // extra linear roll damping, fraction of critical
+  std::vector<Eigen::Vector3d> points;  // body frame
+};
+
+struct PointResponse {
+  Eigen::Vector3cd motion, velocity, acceleration, felt_acceleration;  // per unit wave amplitude
+};
+
+struct SeakeepingResult {
+  Matrix6d mass = Matrix6d::Zero(), stiffness = Matrix6d::Zero(), extra_damping = Matrix6d::Zero();
+  NaturalMode heave, roll, pitch;  // at zero speed
+  // [speed][omega]: A, B with omega read as the frequency of oscillation.
+  std::vector<std::vector<RadiationMatrices>> radiation;
+  // [speed][heading][omega], omega the wave frequency:
+  std::vector<std::vector<std::vector<WaveExcitation>>> excitation;
+  std::vector<std::vector<std::vector<double>>> encounter_frequency;
+  std::vector<std::vector<std::vector<Vector6cd>>> motion;                   // RAOs at G
+  std::vector<std::vector<std::vector<std::vector<PointResponse>>>> points;  // [...][point]
+  std::vector<std::string> warnings;
+};
+
+SeakeepingResult run_seakeeping(const SeakeepingInput& input, const SectionModel& model);
+
+}  // namespace seastrip

@@ -1,0 +1,18 @@
+#include <fmt/format.h>
+
+#include "seastrip/core/error.hpp"
+#include "seastrip/section/close_fit.hpp"
+#include "seastrip/section/half_circle.hpp"
+#include "seastrip/section/lewis.hpp"
+#include "seastrip/section/section_model.hpp"
+
+namespace seastrip {
+
+std::unique_ptr<SectionModel> make_section_model(std::string_view method) {
+  if (method == "halfcircle") return std::make_unique<HalfCircleSectionModel>();
+  if (method == "lewis") return std::make_unique<LewisSectionModel>();
+  if (method == "closefit") return std::make_unique<CloseFit>();
+  throw Error(fmt::format("unknown section method '{}': expected halfcircle, lewis or closefit", method));
+}
+
+}  // namespace seastrip
