@@ -21,7 +21,7 @@ using cd = std::complex<double>;
 using cld = std::complex<long double>;
 constexpr double pi = boost::math::constants::pi<double>();
 
-// E1(z) = e^{-z} int_0^inf e^{-t}/(z + t) dt (A&S 5.1.28 rearranged), |arg z| < pi.
+// E1(z) = e^{-z} int_0^inf e^{-t}/(z + t) dt (substitute t -> z + t in A&S 5.1.1), |arg z| < pi.
 // The pole t = -z comes close to the path when z is near the negative real axis,
 // so the path is rotated to t = tau e^{i theta}, theta = +-pi/4 on the side away
 // from the pole (Cauchy: no singularity is crossed; e^{-t} still decays). On the

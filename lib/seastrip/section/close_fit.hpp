@@ -1,6 +1,6 @@
 #pragma once
 // Frank close-fit method (Frank 1967, NSRDC report 2375; Journee & Adegeest,
-// SEAWAY theoretical manual, TU Delft report 1370, ch. 4): pulsating sources of
+// SEAWAY theoretical manual, TU Delft report 1370, on Frank's method): pulsating sources of
 // constant strength on N straight panels of the port half of a symmetric section,
 // mirrored to starboard, with the deep-water free-surface Green function
 // (green_function.hpp); collocation at the panel midpoints.
@@ -25,10 +25,10 @@
 //   phi = 0 or phi_z = 0 on the lid conflict with it at the corner, make the
 //   source strengths singular there and cost percent-level accuracy (tried).
 //   The interior-waterplane idea is that of the SEAWAY manual's extra waterline
-//   points (ch. 4) and of Ohmatsu's (1975) lid; the damping term is ours.
+//   points and of Ohmatsu's (1975) interior lid; the damping term is ours.
 // - Coefficients from the pressure integral of the unit-velocity potentials;
 //   wave forces from Froude-Krylov plus diffraction by the radiation potentials
-//   (Salvesen, Tuck & Faltinsen 1970 eq. 27-ish: Green's theorem turns the
+//   (Salvesen, Tuck & Faltinsen 1970, the exciting-force section: Green's theorem turns the
 //   diffraction potential's force into an integral of phi_j times the incident
 //   wave's normal velocity), so any number of headings costs no new solve.
 //

@@ -4,9 +4,10 @@
 //
 // Field point p = (y, z), source q = (eta, zeta), both in the fluid z <= 0;
 // K = omega^2 / g; time factor e^{i omega t}. The potential of a unit source
-// pulsating as Re{e^{i omega t}} is (Wehausen & Laitone 1960 eq. 13.32; Frank 1967
-// eq. 6; Journee & Adegeest, SEAWAY theoretical manual, TU Delft report 1370, ch. 4;
-// all rewritten here for e^{i omega t}, y to port, z up):
+// pulsating as Re{e^{i omega t}} is (the 2D deep-water wave source of Wehausen &
+// Laitone 1960, Surface Waves, and Frank 1967; Journee & Adegeest, SEAWAY
+// theoretical manual, TU Delft report 1370; Newman 1977, Marine Hydrodynamics,
+// ch. 6; derived again and rewritten here for e^{i omega t}, y to port, z up):
 //
 //   G(p, q) = ln r - ln r'
 //           + 2 PV int_0^inf e^{k (z + zeta)} cos(k (y - eta)) / (K - k) dk
@@ -20,8 +21,9 @@
 // ln r + ln r' + const (rigid wall), K -> inf gives ln r - ln r' (phi = 0 on z = 0).
 //
 // With the complex variable w = (z + zeta) + i (y - eta) (Re w <= 0), the wave
-// integral is closed by the exponential integral (A&S 5.1.28 with the pole at k = K
-// taken as a principal value, exponential_integral.hpp):
+// integral is closed by the exponential integral (exponential_integral.hpp):
+// PV int_0^inf e^{k w}/(k - K) dk = e^{K w} (E1(K w) + i pi sgn(Im w)) (for real
+// w < 0 this is -e^{K w} Ei(-K w), and off the axis its analytic continuation), so
 //
 //   G = ln r - ln r' - 2 Re H(K w) + 2 pi i Re e^{K w},
 //   H(v) = e^v E1(v) + i pi sgn(Im v) e^v.
