@@ -151,6 +151,27 @@ TEST(UrsellTasai, LewisEnergyAndReciprocity) {
   }
 }
 
+// Extreme forms (B/T = 20, a barge; B/T = 0.3, a keel-like section): a zero
+// of dQ/dvarsigma lies close to the unit circle (|varsigma| ~ 0.89 for H0 = 10),
+// the series converges slowly and the solver takes its second pass (up to 70
+// multipoles). Energy within 1e-3 of the mode's size (measured 1e-4 .. 5e-5).
+TEST(UrsellTasai, ExtremeFormsStayConsistent) {
+  const Environment env;
+  for (double h0 : {10.0, 0.15}) {
+    const LewisForm f = fit_lewis_form(2.0 * h0 * 2.0, 2.0, 0.9);
+    for (double KMs : {0.05, 0.5, 2.0}) {
+      const double omega = std::sqrt(KMs * env.g / f.scale);
+      const LewisRadiation r = solve_ursell_tasai(f, omega, env);
+      const SectionCoefficients& c = r.coefficients;
+      const double e = env.rho * env.g * env.g / (omega * omega * omega);
+      SCOPED_TRACE(testing::Message() << "H0 " << h0 << " K Ms " << KMs);
+      EXPECT_GT(r.multipoles, 40);
+      EXPECT_NEAR(c.b22, e * r.sway_wave_ratio * r.sway_wave_ratio, 1e-3 * mode_scale(c.a22, c.b22, omega) * omega);
+      EXPECT_NEAR(c.b33, e * r.heave_wave_ratio * r.heave_wave_ratio, 1e-3 * mode_scale(c.a33, c.b33, omega) * omega);
+    }
+  }
+}
+
 // Damping vanishes for omega -> 0 (the body moves too slowly to make waves;
 // sway and heave) and, for heave, omega -> inf (the pressure of short waves does
 // not reach the bottom): below 2% of the mode's peak over 0.01 <= K M_s <= 40 at

@@ -53,9 +53,10 @@ LewisForm make_form(double breadth, double draft, double sigma) {
 
 // Gauss-Legendre nodes on the port half, theta in [0, pi/2]; the integrands
 // (potentials times contour derivatives) are analytic in theta, so the rule
-// converges exponentially; 96 nodes keep the force integrals at ~1e-12 and give
-// at least twice as many collocation equations as unknowns up to 40 multipoles.
-constexpr unsigned node_count = 96;
+// converges exponentially. 96 nodes give the force integrals to ~1e-12 and at
+// least twice as many collocation equations as unknowns up to 40 multipoles;
+// the second pass (up to 70 multipoles, see solve_state) uses 160.
+constexpr unsigned coarse_nodes = 96, fine_nodes = 160;
 
 struct Node {
   double theta = 0.0, weight = 0.0;
@@ -64,6 +65,7 @@ struct Node {
   double du = 0.0, dy = 0.0;  // d/dtheta
 };
 
+template <unsigned node_count>
 std::vector<Node> make_nodes(const LewisForm& f) {
   using rule = boost::math::quadrature::gauss<double, node_count>;
   const auto& x = rule::abscissa();
@@ -187,16 +189,18 @@ struct Strengths {
   LewisRadiation radiation;
 };
 
-State solve_state(const LewisForm& f, double omega, const Environment& env, const UrsellTasaiOptions& opt) {
+// One pass with at most `cap` multipoles, starting the truncation at `start`.
+State solve_stage(const LewisForm& f, double omega, const Environment& env, const UrsellTasaiOptions& opt, int cap,
+                  int start) {
   if (!(omega > 0.0) || !std::isfinite(omega)) throw Error(fmt::format("Ursell-Tasai: omega must be > 0, got {}", omega));
   if (!env.deep_water()) throw Error("Ursell-Tasai: only deep water is implemented");
   if (!(f.scale > 0.0)) throw Error("Ursell-Tasai: Lewis form has no size");
   if (!conformal(f.a1, f.a3))
     throw Error(fmt::format("Ursell-Tasai: Lewis form a1 = {}, a3 = {} is not conformal", f.a1, f.a3));
-  const int max_m = std::max({opt.max_multipoles, opt.min_multipoles, 2});
+  const int max_m = cap;
   const int step = std::max(opt.step, 1);
 
-  const std::vector<Node> nodes = make_nodes(f);
+  const std::vector<Node> nodes = cap <= 40 ? make_nodes<coarse_nodes>(f) : make_nodes<fine_nodes>(f);
   const auto rows = static_cast<Eigen::Index>(nodes.size());
   const double Ms = f.scale;
   const double K = omega * omega / env.g * Ms;  // K~ = K M_s
@@ -353,8 +357,7 @@ State solve_state(const LewisForm& f, double omega, const Environment& env, cons
     return r;
   };
 
-  int m = std::max(opt.min_multipoles, 2);
-  m = std::min(m, max_m);
+  int m = std::min(start, max_m);
   LewisRadiation best = extrapolated(m);
   while (m < max_m) {
     const int m_next = std::min(m + step, max_m);
@@ -379,6 +382,20 @@ State solve_state(const LewisForm& f, double omega, const Environment& env, cons
     st.phi4 = (4.0 * st.phi4 - half.phi4) / 3.0;
   }
   st.nodes = nodes;
+  return st;
+}
+
+// Most forms converge within 40 multipoles; the QR of the whole basis is the
+// main cost, so a first pass takes at most 40 and only a form that needs more
+// (extreme H0, where a zero of dQ/dvarsigma comes close to the unit circle)
+// pays for the full basis.
+State solve_state(const LewisForm& f, double omega, const Environment& env, const UrsellTasaiOptions& opt) {
+  constexpr int first_pass = 40;
+  const int full = std::max({opt.max_multipoles, opt.min_multipoles, 2});
+  const int start = std::max(opt.min_multipoles, 2);
+  const int cap = std::min(full, std::max(first_pass, start));
+  State st = solve_stage(f, omega, env, opt, cap, start);
+  if (!st.radiation.converged && full > cap) st = solve_stage(f, omega, env, opt, full, cap);
   return st;
 }
 

@@ -96,7 +96,7 @@ SectionCoefficients lewis_infinite_frequency(const LewisForm& form, const Enviro
 struct UrsellTasaiOptions {
   double tolerance = 1e-5;  // leaves a truncation error of ~1e-4 at most (see the report's table)
   int min_multipoles = 8;
-  int max_multipoles = 40;
+  int max_multipoles = 70;
   int step = 2;
   bool extrapolate = true;  // false: plain truncated series (for convergence studies)
 };
