@@ -1,0 +1,444 @@
+// The `seastrip` command line run as a user runs it (issue 2 §5, §7, "Must
+// show"): the binary is started as a subprocess, and its exit code, stdout and
+// stderr are checked. Hydrostatics of the shipped 100 x 20 x 5 m box against
+// the closed forms; sections as JSON, CSV and a body-plan SVG; every bad input
+// fails with exit code 1, a message on stderr naming the file and the field,
+// and nothing on stdout.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../io/temp_dir.hpp"
+
+extern char** environ;
+
+namespace seastrip::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::slurp;
+using testing::TempDir;
+
+struct CliRun {
+  int exit_code = -1;  // the process's exit status; -1 if it did not exit normally (a signal)
+  std::string out, err;
+};
+
+// Runs the CLI with `args`, its stdout and stderr sent to files (no pipes, so
+// no deadlock however much it writes), in the working directory `cwd`.
+CliRun run(const std::vector<std::string>& args, const fs::path& cwd = fs::current_path()) {
+  const TempDir capture;
+  const fs::path out = capture / "stdout", err = capture / "stderr";
+  std::vector<std::string> argv_s{SEASTRIP_CLI};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // posix_spawn has no chdir action before glibc 2.29's _np extension; change
+  // directory around the spawn instead (tests in one binary run one at a time).
+  const fs::path here = fs::current_path();
+  fs::current_path(cwd);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  fs::current_path(here);
+  posix_spawn_file_actions_destroy(&actions);
+  CliRun r;
+  if (rc != 0) {
+    ADD_FAILURE() << "cannot start " << argv[0] << ": " << std::strerror(rc);
+    return r;
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+const fs::path hulls = fs::path(SEASTRIP_SOURCE_DIR) / "hulls";
+const fs::path box_case = hulls / "box-100x20x5" / "box-100x20x5.yaml";
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+std::string describe(const CliRun& r) {
+  return "exit " + std::to_string(r.exit_code) + "\n--- stdout:\n" + r.out.substr(0, 2000) + "\n--- stderr:\n" + r.err;
+}
+
+// --------------------------------------------------------------- results
+
+// The box of hulls/box-100x20x5 at T = 5 m, KG = 5 m, rho = 1025, g = 9.81.
+constexpr double L = 100.0, B = 20.0, T = 5.0, KG = 5.0, rho = 1025.0, g = 9.81;
+
+TEST(CliHydrostatics, JsonHasTheContractKeysAndTheBoxClosedForms) {
+  const CliRun r = run({"hydrostatics", box_case.string(), "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);  // throws (and fails) if not JSON
+  for (const char* key : {"volume", "displacement_mass", "lcb", "lcf", "kb", "awp", "bmt", "bml", "gmt", "gml", "stiffness"})
+    EXPECT_TRUE(j.contains(key)) << key;
+
+  // Closed forms of a box (issue 2 §4): V = LBT, KB = T/2, BMt = B^2/12T,
+  // BMl = L^2/12T, Awp = LB, LCB = LCF = 0 (body origin at mid-length).
+  const double V = L * B * T, Awp = L * B, KB = T / 2, BMt = B * B / (12 * T), BMl = L * L / (12 * T);
+  const double GMt = KB + BMt - KG, GMl = KB + BMl - KG;
+  // The mesh route is exact for the faceted surface; the box's faces are flat,
+  // so what is left is the single-precision STL: float rounds each coordinate
+  // to 6e-8 relative, hence 1e-6 relative on every quantity.
+  const double rel = 1e-6;
+  auto expect_rel = [&](const char* key, double expected) {
+    EXPECT_NEAR(j.at(key).get<double>(), expected, rel * std::abs(expected)) << key;
+  };
+  expect_rel("volume", V);
+  expect_rel("displacement_mass", rho * V);
+  expect_rel("kb", KB);
+  expect_rel("awp", Awp);
+  expect_rel("bmt", BMt);
+  expect_rel("bml", BMl);
+  expect_rel("gmt", GMt);
+  expect_rel("gml", GMl);
+  EXPECT_NEAR(j.at("lcb").get<double>(), 0.0, rel * L);
+  EXPECT_NEAR(j.at("lcf").get<double>(), 0.0, rel * L);
+
+  // Stiffness about G with the displaced mass (free floating): C33 = rho g Awp,
+  // C44 = rho g V GMt, C55 = rho g V GMl, all else zero for a box symmetric
+  // fore-aft and port-starboard (C35 = -rho g int x dA = 0).
+  const nlohmann::json& k = j.at("stiffness");
+  ASSERT_TRUE(k.is_array());
+  ASSERT_EQ(k.size(), 6u);
+  Eigen::Matrix<double, 6, 6> expected = Eigen::Matrix<double, 6, 6>::Zero();
+  expected(2, 2) = rho * g * Awp;
+  expected(3, 3) = rho * g * V * GMt;
+  expected(4, 4) = rho * g * V * GMl;
+  for (int i = 0; i < 6; ++i) {
+    ASSERT_EQ(k[i].size(), 6u);
+    for (int jj = 0; jj < 6; ++jj) {
+      // Off-diagonal terms: zero relative to the diagonal term of their units
+      // (C35 in N/rad ~ C33 * L).
+      const double scale = expected(i, jj) != 0.0 ? std::abs(expected(i, jj)) : expected(2, 2) * L * L;
+      EXPECT_NEAR(k[i][jj].get<double>(), expected(i, jj), rel * scale) << "C" << i + 1 << jj + 1;
+    }
+  }
+  // The strip route is there too, and agrees for a prismatic box (its midpoint
+  // rule is exact for volume and area; BMl carries the O(1/N^2) error).
+  ASSERT_TRUE(j.contains("from_strips"));
+  EXPECT_NEAR(j["from_strips"].at("volume").get<double>(), V, rel * V);
+  EXPECT_NEAR(j["from_strips"].at("bml").get<double>(), BMl, 0.01 * BMl);
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST(CliHydrostatics, TextForPeople) {
+  const CliRun r = run({"hydrostatics", box_case.string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "volume [m3]")) << r.out;
+  EXPECT_TRUE(contains(r.out, "GMt [m]")) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("volume \\[m3\\] +10000 +10000"))) << r.out;
+}
+
+TEST(CliHydrostatics, RelativePathsFromAnotherDirectory) {
+  // CliRun from the box's folder with a bare file name, and from elsewhere: the
+  // mesh path is relative to the case file, not to the working directory.
+  const TempDir elsewhere;
+  for (const auto& [cwd, arg] : {std::pair{box_case.parent_path(), box_case.filename().string()},
+                                 std::pair{elsewhere.path(), box_case.string()}}) {
+    const CliRun r = run({"hydrostatics", arg, "--format", "json"}, cwd);
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NEAR(nlohmann::json::parse(r.out).at("volume").get<double>(), L * B * T, 1e-6 * L * B * T);
+  }
+}
+
+TEST(CliHydrostatics, EveryShippedHullRuns) {
+  for (const auto& entry : fs::directory_iterator(hulls)) {
+    if (!entry.is_directory()) continue;
+    for (const auto& file : fs::directory_iterator(entry.path())) {
+      if (file.path().extension() != ".yaml") continue;
+      SCOPED_TRACE(file.path().string());
+      const CliRun r = run({"hydrostatics", file.path().string(), "--format", "json"});
+      ASSERT_EQ(r.exit_code, 0) << describe(r);
+      const nlohmann::json j = nlohmann::json::parse(r.out);
+      EXPECT_GT(j.at("volume").get<double>(), 0.0);
+      // The two routes agree to a few per cent on every shipped hull at its strip count.
+      EXPECT_NEAR(j["from_strips"]["volume"].get<double>(), j["volume"].get<double>(), 0.02 * j["volume"].get<double>());
+    }
+  }
+}
+
+TEST(CliSections, Json) {
+  const CliRun r = run({"sections", box_case.string(), "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& strips = j.at("strips");
+  ASSERT_EQ(strips.size(), 40u);  // analysis.strips in the case file
+  double length = 0.0, previous_x = -1e9;
+  for (const auto& s : strips) {
+    EXPECT_NEAR(s.at("waterline_breadth").get<double>(), B, 1e-5);
+    EXPECT_NEAR(s.at("draft").get<double>(), T, 1e-5);
+    EXPECT_NEAR(s.at("area").get<double>(), B * T, 1e-4);
+    EXPECT_NEAR(s.at("area_coefficient").get<double>(), 1.0, 1e-6);
+    EXPECT_TRUE(s.at("symmetric").get<bool>());
+    EXPECT_FALSE(s.at("empty").get<bool>());
+    const double x = s.at("x").get<double>();
+    EXPECT_GT(x, previous_x);
+    EXPECT_LT(std::abs(x), L / 2);
+    previous_x = x;
+    length += s.at("length").get<double>();
+  }
+  EXPECT_NEAR(length, L, 1e-6 * L);
+}
+
+TEST(CliSections, Csv) {
+  const CliRun r = run({"sections", box_case.string(), "--format", "csv"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  std::istringstream in(r.out);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream cs(line);
+    for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 41u) << r.out;  // header + 40 strips
+  ASSERT_FALSE(rows[0].empty());
+  EXPECT_EQ(rows[0][0], "x");
+  const auto col = std::find(rows[0].begin(), rows[0].end(), "waterline_breadth") - rows[0].begin();
+  ASSERT_LT(col, static_cast<std::ptrdiff_t>(rows[0].size()));
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), rows[0].size()) << i;
+    EXPECT_NEAR(std::stod(rows[i][static_cast<std::size_t>(col)]), B, 1e-5) << i;
+  }
+}
+
+TEST(CliSections, BodyPlanSvg) {
+  const TempDir dir;
+  const fs::path svg = dir / "body-plan.svg";
+  const CliRun r = run({"sections", box_case.string(), "--plot", svg.string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  ASSERT_TRUE(fs::exists(svg));
+  const std::string text = slurp(svg);
+  EXPECT_EQ(text.rfind("<?xml", 0), 0u) << text.substr(0, 100);
+  EXPECT_TRUE(contains(text, "<svg")) << text.substr(0, 300);
+  EXPECT_TRUE(contains(text, "</svg>"));
+  // Aft stations on the left half, fore on the right (the drawing is 900 px
+  // wide, the centreline in the middle): no station polyline straddles it.
+  const std::regex polyline("<polyline points=\"([^\"]*)\"");
+  int left = 0, right = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), polyline); it != std::sregex_iterator(); ++it) {
+    std::istringstream pts((*it)[1].str());
+    double lo = 1e9, hi = -1e9;
+    for (std::string p; pts >> p;) {
+      const double x = std::stod(p.substr(0, p.find(',')));
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    EXPECT_TRUE(hi <= 450.01 || lo >= 449.99) << (*it)[0].str().substr(0, 200);
+    left += hi <= 450.01;
+    right += lo >= 449.99;
+  }
+  EXPECT_GE(left, 20);
+  EXPECT_GE(right, 20);
+  // The table still goes to stdout.
+  EXPECT_TRUE(contains(r.out, "40 strips")) << r.out;
+}
+
+// ----------------------------------------------------------- bad input
+
+// A copy of the box case in a temp dir, to be spoilt one way at a time.
+class CliBadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::copy_file(box_case.parent_path() / "box.stl", dir / "box.stl");
+    original = slurp(box_case);
+  }
+
+  // The case file with `from` replaced by `to` (which must occur).
+  fs::path spoilt(const std::string& from, const std::string& to, const std::string& name = "case.yaml") {
+    std::string text = original;
+    const auto pos = text.find(from);
+    EXPECT_NE(pos, std::string::npos) << from;
+    if (pos != std::string::npos) text.replace(pos, from.size(), to);
+    return dir.write(name, text);
+  }
+
+  // Every subcommand that reads a case, in every format: exit 1 (an error, not
+  // a crash: 2 is an internal error, -1 a signal), stdout empty, stderr
+  // "seastrip: error: " and all of `words`.
+  void expect_clean_failure(const fs::path& case_path, const std::vector<std::string>& words) {
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"hydrostatics", case_path.string()},
+          std::vector<std::string>{"hydrostatics", case_path.string(), "--format", "json"},
+          std::vector<std::string>{"sections", case_path.string(), "--format", "csv"}}) {
+      const CliRun r = run(args);
+      SCOPED_TRACE(args[0] + " " + (args.size() > 2 ? args[3] : "text"));
+      EXPECT_EQ(r.exit_code, 1) << describe(r);
+      EXPECT_TRUE(r.out.empty()) << describe(r);
+      EXPECT_EQ(r.err.rfind("seastrip: error: ", 0), 0u) << describe(r);
+      for (const auto& w : words) EXPECT_TRUE(contains(r.err, w)) << "'" << w << "' not in: " << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+    }
+  }
+
+  TempDir dir;
+  std::string original;
+};
+
+TEST_F(CliBadInput, MissingCaseFile) {
+  expect_clean_failure(dir / "nope.yaml", {(dir / "nope.yaml").string(), "no such case file"});
+}
+
+TEST_F(CliBadInput, CaseFileIsADirectory) { expect_clean_failure(dir.path(), {dir.path().string(), "directory"}); }
+
+TEST_F(CliBadInput, UnreadableCaseFile) {
+  if (geteuid() == 0) GTEST_SKIP() << "running as root (as in CI): root reads a file whatever its permission bits";
+  const fs::path p = spoilt("name:", "name:");
+  ASSERT_EQ(chmod(p.c_str(), 0), 0);
+  expect_clean_failure(p, {p.string(), "cannot read"});
+}
+
+TEST_F(CliBadInput, EmptyCaseFile) { expect_clean_failure(dir.write("case.yaml", ""), {"case.yaml", "empty"}); }
+
+TEST_F(CliBadInput, InvalidYaml) {
+  expect_clean_failure(spoilt("analysis:\n", "analysis: [\n"), {"case.yaml", "line ", "not valid YAML"});
+}
+
+TEST_F(CliBadInput, UnknownKeyNamesItAndTheKnownOnes) {
+  expect_clean_failure(spoilt("  kg: 5.0\n", "  kg: 5.0\n  kgs: 5.0\n"),
+                       {"case.yaml", "line 8", "loading.kgs", "unknown key 'kgs'", "draft, trim_deg, kg, lcg, mass, gyration"});
+}
+
+TEST_F(CliBadInput, DraftOfTheWrongType) {
+  expect_clean_failure(spoilt("draft: 5.0", "draft: abc"), {"case.yaml", "line 6", "loading.draft", "expected a number", "'abc'"});
+}
+
+TEST_F(CliBadInput, ZeroDraft) {
+  expect_clean_failure(spoilt("draft: 5.0", "draft: 0"), {"case.yaml", "line 6", "loading.draft", "positive"});
+}
+
+TEST_F(CliBadInput, NegativeDraft) {
+  expect_clean_failure(spoilt("draft: 5.0", "draft: -5"), {"case.yaml", "line 6", "loading.draft", "positive"});
+}
+
+TEST_F(CliBadInput, DraftAboveTheHull) {
+  // The box is 10 m deep.
+  expect_clean_failure(spoilt("draft: 5.0", "draft: 12"), {"case.yaml", "loading", "draft 12 m is above the top of the hull"});
+}
+
+TEST_F(CliBadInput, MissingMeshFile) {
+  expect_clean_failure(spoilt("mesh: box.stl", "mesh: gone.stl"), {"gone.stl", "no such mesh file"});
+}
+
+TEST_F(CliBadInput, EmptyMeshFile) {
+  dir.write("empty.stl", "");
+  expect_clean_failure(spoilt("mesh: box.stl", "mesh: empty.stl"), {"empty.stl", "empty"});
+}
+
+TEST_F(CliBadInput, MeshThatIsNotAMesh) {
+  dir.write("junk.obj", "\x01\x02 not a mesh at all\n");
+  expect_clean_failure(spoilt("mesh: box.stl", "mesh: junk.obj"), {"junk.obj"});
+}
+
+TEST_F(CliBadInput, NanAndInfCoordinates) {
+  for (const char* bad : {"nan", "inf"}) {
+    SCOPED_TRACE(bad);
+    dir.write("bad.stl", std::string("solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex ") + bad +
+                             " 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+    expect_clean_failure(spoilt("mesh: box.stl", "mesh: bad.stl"), {"bad.stl", "vertex 1", "non-finite coordinate"});
+  }
+}
+
+TEST_F(CliBadInput, MeshOpenBelowTheWaterline) {
+  // The shipped box without the triangles of its bottom (an opening far larger
+  // than the gap tolerance), written as ASCII STL.
+  const std::string bytes = slurp(box_case.parent_path() / "box.stl");
+  ASSERT_GT(bytes.size(), 84u);
+  std::uint32_t n = 0;
+  std::memcpy(&n, bytes.data() + 80, 4);
+  ASSERT_EQ(bytes.size(), 84u + 50u * n);
+  std::string stl = "solid open\n";
+  int dropped = 0;
+  for (std::uint32_t t = 0; t < n; ++t) {
+    float v[9];
+    std::memcpy(v, bytes.data() + 84 + 50 * t + 12, sizeof v);
+    if (v[2] == 0.0f && v[5] == 0.0f && v[8] == 0.0f) {  // on the keel plane
+      ++dropped;
+      continue;
+    }
+    stl += "facet normal 0 0 0\nouter loop\n";
+    for (int k = 0; k < 3; ++k) stl += "vertex " + std::to_string(v[3 * k]) + " " + std::to_string(v[3 * k + 1]) + " " +
+                                       std::to_string(v[3 * k + 2]) + "\n";
+    stl += "endloop\nendfacet\n";
+  }
+  ASSERT_GT(dropped, 0);
+  dir.write("open.stl", stl + "endsolid open\n");
+  expect_clean_failure(spoilt("mesh: box.stl", "mesh: open.stl"),
+                       {"open.stl", "open below the waterline", "open edges", "z = -5 m"});
+}
+
+TEST_F(CliBadInput, OutputIntoAMissingDirectoryLeavesNoFile) {
+  const fs::path target = dir / "no-such-dir" / "out.json";
+  for (const char* cmd : {"hydrostatics", "sections"}) {
+    const CliRun r = run({cmd, box_case.string(), "--format", "json", "-o", target.string()});
+    EXPECT_EQ(r.exit_code, 1) << describe(r);
+    EXPECT_TRUE(r.out.empty()) << describe(r);
+    EXPECT_TRUE(contains(r.err, target.string())) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "no-such-dir"));
+  }
+  const CliRun plot = run({"sections", box_case.string(), "--plot", (dir / "nowhere" / "bp.svg").string()});
+  EXPECT_EQ(plot.exit_code, 1) << describe(plot);
+  EXPECT_TRUE(plot.out.empty()) << describe(plot);
+  EXPECT_FALSE(fs::exists(dir / "nowhere"));
+}
+
+TEST_F(CliBadInput, OutputToAFileWritesNothingOnStdout) {
+  const fs::path target = dir / "hydro.json";
+  const CliRun r = run({"hydrostatics", box_case.string(), "--format", "json", "-o", target.string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NEAR(nlohmann::json::parse(slurp(target)).at("volume").get<double>(), L * B * T, 1e-6 * L * B * T);
+  // A failing second run leaves the first file as it was.
+  const std::string before = slurp(target);
+  const CliRun bad = run({"hydrostatics", spoilt("draft: 5.0", "draft: -1").string(), "--format", "json", "-o", target.string()});
+  EXPECT_EQ(bad.exit_code, 1) << describe(bad);
+  EXPECT_EQ(slurp(target), before);
+}
+
+TEST(CliUsage, UnknownSubcommandOptionOrFormat) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"frobnicate"}, std::vector<std::string>{},
+        std::vector<std::string>{"hydrostatics", box_case.string(), "--frobnicate"},
+        std::vector<std::string>{"hydrostatics", box_case.string(), "--format", "xml"},
+        std::vector<std::string>{"hydrostatics", box_case.string(), "--format", "csv"},
+        std::vector<std::string>{"hydrostatics"},
+        std::vector<std::string>{"hydrostatics", box_case.string(), box_case.string()}}) {
+    std::string joined;
+    for (const auto& a : args) joined += a + " ";
+    SCOPED_TRACE(joined);
+    const CliRun r = run(args);
+    EXPECT_NE(r.exit_code, 0) << describe(r);
+    EXPECT_GT(r.exit_code, 0) << "killed by a signal: " << describe(r);
+    EXPECT_TRUE(r.out.empty()) << describe(r);
+    EXPECT_FALSE(r.err.empty());
+  }
+}
+
+}  // namespace
+}  // namespace seastrip::cli
