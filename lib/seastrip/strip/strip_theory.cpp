@@ -1,6 +1,9 @@
 #include "seastrip/strip/strip_theory.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
 #include <cmath>
 #include <fmt/format.h>
 #include <set>
@@ -79,18 +82,42 @@ const StripTheory::SectionSet& StripTheory::sections_at(double frequency) const 
   auto it = cache_.find(frequency);
   if (it != cache_.end()) return *it->second;
   auto set = std::make_unique<SectionSet>();
-  set->solutions.resize(strips_.size());
-  std::set<std::string> seen(warnings_.begin(), warnings_.end());
-  for (std::size_t i = 0; i < strips_.size(); ++i) {
-    const Strip& s = strips_[i];
-    if (s.section.empty()) continue;
+  const std::size_t n = strips_.size();
+  set->solutions.resize(n);
+  // The strips are independent 2D problems: solve them on all cores. (The
+  // section models keep no mutable state, so solve() is safe to call
+  // concurrently.)
+  const unsigned workers = static_cast<unsigned>(
+      std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), n)));
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(workers);
+  auto work = [&](unsigned id) {
     try {
-      set->solutions[i] = model_.solve(s.section, frequency, env_);
-    } catch (const Error& e) {
-      throw Error(fmt::format("strip {} at x = {:.4g} m ({} method): {}", i + 1, s.x, model_.name(), e.what()));
+      for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+        const Strip& s = strips_[i];
+        if (s.section.empty()) continue;
+        try {
+          set->solutions[i] = model_.solve(s.section, frequency, env_);
+        } catch (const Error& e) {
+          throw Error(fmt::format("strip {} at x = {:.4g} m ({} method): {}", i + 1, s.x, model_.name(), e.what()));
+        }
+      }
+    } catch (...) {
+      errors[id] = std::current_exception();
+      next.store(n);  // stop the others early
     }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  std::set<std::string> seen(warnings_.begin(), warnings_.end());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!set->solutions[i]) continue;
     for (const std::string& w : set->solutions[i]->warnings()) {
-      std::string line = fmt::format("strip {} at x = {:.4g} m: {}", i + 1, s.x, w);
+      std::string line = fmt::format("strip {} at x = {:.4g} m: {}", i + 1, strips_[i].x, w);
       if (seen.insert(line).second) warnings_.push_back(std::move(line));
     }
   }

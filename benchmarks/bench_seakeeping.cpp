@@ -1,0 +1,83 @@
+// A full strip-theory run (issue 4 section 5): 40 strips x 100 frequencies x
+// 13 headings on the Wigley I hull, split into its parts: the section solves
+// (once per strip and frequency, shared by all headings), the integration over
+// the length, and the 6x6 solves.
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/geometry/parametric.hpp"
+#include "seastrip/geometry/slicer.hpp"
+#include "seastrip/motion/seakeeping.hpp"
+
+namespace {
+
+using namespace seastrip;
+
+struct Case {
+  SeakeepingInput input;
+  Case() {
+    WigleyParameters p;
+    p.form = WigleyForm::journee_1;
+    LoadingCondition lc;
+    lc.draft = p.draft;
+    lc.kg = 0.11;
+    lc.gyration = {0.12, 0.75, 0.75};
+    const FloatingHull hull = place_in_body_frame(wigley_hull(p), lc);
+    input.environment.rho = 1000.0;
+    input.strips = MeshSlicer(hull.mesh).strips({40, StripSpacing::uniform});
+    input.hydrostatics = evaluate_hydrostatics(integrate_wetted_mesh(hull.mesh), lc, hull.z_keel, input.environment);
+    input.gyration = lc.gyration;
+    for (int i = 0; i < 100; ++i) input.omega.push_back(2.0 + 12.0 * i / 99.0);
+    for (int i = 0; i < 13; ++i) input.headings.push_back(i * std::numbers::pi / 12.0);
+    input.speeds = {0.0};
+  }
+};
+
+const Case& wigley() {
+  static const Case c;
+  return c;
+}
+
+void BM_FullRun(benchmark::State& state, const char* method) {
+  const auto model = make_section_model(method);
+  for (auto _ : state) benchmark::DoNotOptimize(run_seakeeping(wigley().input, *model));
+  state.counters["section_solves"] = 40.0 * (100 + 3 * 10);  // ~10 extra per natural-mode iteration
+}
+BENCHMARK_CAPTURE(BM_FullRun, halfcircle, "halfcircle")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FullRun, lewis, "lewis")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FullRun, closefit, "closefit")->Unit(benchmark::kMillisecond);
+
+// The parts, close-fit: sections alone (a fresh StripTheory solves them), and
+// integration plus solves with the sections cached.
+void BM_SectionSolves(benchmark::State& state) {
+  const auto model = make_section_model("closefit");
+  const auto& in = wigley().input;
+  for (auto _ : state) {
+    const StripTheory st(in.strips, *model, in.environment, in.hydrostatics.centre_of_gravity,
+                         in.hydrostatics.displacement_mass);
+    for (double w : in.omega) benchmark::DoNotOptimize(st.radiation(w, 0.0));
+  }
+}
+BENCHMARK(BM_SectionSolves)->Unit(benchmark::kMillisecond);
+
+void BM_IntegrationAndSolve(benchmark::State& state) {
+  const auto model = make_section_model("closefit");
+  const auto& in = wigley().input;
+  const StripTheory st(in.strips, *model, in.environment, in.hydrostatics.centre_of_gravity,
+                       in.hydrostatics.displacement_mass);
+  for (double w : in.omega) st.radiation(w, 0.0);  // solve and cache the sections
+  const Matrix6d mass = rigid_body_mass_matrix(in.hydrostatics.mass, in.gyration);
+  for (auto _ : state) {
+    for (double w : in.omega) {
+      const RadiationMatrices r = st.radiation(w, 0.0);
+      for (double b : in.headings)
+        benchmark::DoNotOptimize(
+            solve_motions(w, mass, r, Matrix6d::Zero(), in.hydrostatics.stiffness, st.excitation(w, b, 0.0).total()));
+    }
+  }
+}
+BENCHMARK(BM_IntegrationAndSolve)->Unit(benchmark::kMillisecond);
+
+}  // namespace

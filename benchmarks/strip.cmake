@@ -1,0 +1,1 @@
+seastrip_benchmark(bench_seakeeping SOURCES bench_seakeeping.cpp LINK seastrip_motion)
