@@ -391,8 +391,8 @@ State solve_stage(const LewisForm& f, double omega, const Environment& env, cons
 // pays for the full basis.
 State solve_state(const LewisForm& f, double omega, const Environment& env, const UrsellTasaiOptions& opt) {
   constexpr int first_pass = 40;
-  const int full = std::max({opt.max_multipoles, opt.min_multipoles, 2});
-  const int start = std::max(opt.min_multipoles, 2);
+  const int full = std::min(std::max({opt.max_multipoles, opt.min_multipoles, 2}), 70);
+  const int start = std::min(std::max(opt.min_multipoles, 2), full);
   const int cap = std::min(full, std::max(first_pass, start));
   State st = solve_stage(f, omega, env, opt, cap, start);
   if (!st.radiation.converged && full > cap) st = solve_stage(f, omega, env, opt, full, cap);

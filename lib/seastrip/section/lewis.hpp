@@ -92,11 +92,15 @@ SectionCoefficients lewis_infinite_frequency(const LewisForm& form, const Enviro
 // radiation coefficient (a and b of sway, heave, roll and the sway-roll
 // coupling) by less than `tolerance` times the size of its mode
 // (max(|a|, |b|/omega), floored at 1e-3 rho M_s^n so that a coefficient that is
-// identically zero, a circle's roll, does not stall it).
+// identically zero, a circle's roll, does not stall it). A first pass takes up
+// to 40 multipoles on 96 contour nodes, a second (only if needed) up to
+// max_multipoles on 160 nodes.
 struct UrsellTasaiOptions {
-  double tolerance = 1e-5;  // leaves a truncation error of ~1e-4 at most (see the report's table)
+  // Semicircle, K R = 1: the value where it stops (M = 18) is within 5e-6 of
+  // the M = 70 value; over Lewis forms the energy check holds to ~1e-5.
+  double tolerance = 1e-5;
   int min_multipoles = 8;
-  int max_multipoles = 70;
+  int max_multipoles = 70;  // at most 70: 160 nodes resolve the harmonics up to 2M + 4
   int step = 2;
   bool extrapolate = true;  // false: plain truncated series (for convergence studies)
 };
