@@ -325,6 +325,11 @@ TEST_F(CliBadInput, UnknownKeyNamesItAndTheKnownOnes) {
                        {"case.yaml", "line 8", "loading.kgs", "unknown key 'kgs'", "draft, trim_deg, kg, lcg, mass, gyration"});
 }
 
+TEST_F(CliBadInput, ListAsAKey) {
+  // Not an internal error (exit 2): yaml-cpp cannot convert the key to text.
+  expect_clean_failure(spoilt("analysis:\n", "? [a, b]\n: 1\nanalysis:\n"), {"case.yaml", "line 9", "key"});
+}
+
 TEST_F(CliBadInput, DraftOfTheWrongType) {
   expect_clean_failure(spoilt("draft: 5.0", "draft: abc"), {"case.yaml", "line 6", "loading.draft", "expected a number", "'abc'"});
 }

@@ -253,6 +253,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "line 4", {"points[0].z", "missing"}},
         BadCase{"PointsNotAList", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\npoints: 3\n", "line 3",
                 {"points", "list"}},
+        BadCase{"ListAsAKey", "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\n? [a, b]\n: 1\n", "line 3",
+                {"expected a key name"}},
+        BadCase{"MappingAsANestedKey", "hull: {mesh: a.stl}\nloading:\n  draft: 1\n  kg: 1\n  {a: 1}: 2\n", "line 5",
+                {"loading", "expected a key name"}},
         BadCase{"TopLevelIsAList", "- hull\n- loading\n", "line 1", {"mapping"}},
         // The flow map opened on line 1 is found unterminated on line 2.
         BadCase{"InvalidYaml", "hull: {mesh: a.stl\nloading: [1, 2\n", "line 2", {"not valid YAML"}},

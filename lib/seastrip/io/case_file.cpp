@@ -30,7 +30,9 @@ class Reader {
   void check_keys(const YAML::Node& map, const std::string& field, std::initializer_list<const char*> known) const {
     if (!map.IsMap()) fail(map, field, "expected a mapping of keys");
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      // A list or mapping as a key (`? [a, b]`) has no text to compare.
+      if (!kv.first.IsScalar()) fail(kv.first, field, "expected a key name, got a list or mapping as a key");
+      const std::string key = kv.first.Scalar();
       bool ok = false;
       for (const char* k : known) ok |= key == k;
       if (!ok) {
