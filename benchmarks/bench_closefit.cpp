@@ -51,7 +51,7 @@ void BM_CloseFitSection100Frequencies(benchmark::State& state) {
   // items_per_second = section-frequencies per second; its inverse is the cost.
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(omega.size()));
 }
-BENCHMARK(BM_CloseFitSection100Frequencies)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CloseFitSection100Frequencies)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
 // The same through the generic SectionModel interface, which panels the section
 // again at every call.
