@@ -120,6 +120,16 @@ TEST(LewisWaveForce, LimitsAndSymmetry) {
     const auto s = model.solve(f, 0.02, env);
     EXPECT_NEAR(std::abs(s->wave_force(pi / 2.0).total()[1]) / (env.rho * env.g * 12.0), 1.0, 2e-2);
   }
+  {
+    // Phase (e^{i omega t}, crest at the centreplane): in long beam waves the sway
+    // force is (rho A + a22(0)) times the fluid's horizontal acceleration at the
+    // centreplane, i omega^2 (a quarter period ahead of the crest); for the
+    // semicircle a22(0) = rho A, so F2 -> 2 i rho A omega^2 (Vugts' F2 -> 2).
+    const double R = 5.0, A = pi * R * R / 2.0, w = 0.05;
+    const cd f2 = model.solve(semicircle_form(R), w, env)->wave_force(pi / 2.0).total()[0];
+    EXPECT_NEAR(f2.imag() / (2.0 * env.rho * A * w * w), 1.0, 1e-2);
+    EXPECT_LT(std::abs(f2.real()), 1e-3 * f2.imag());
+  }
   const auto s = model.solve(f, 0.8, env);
   const auto head = s->wave_force(pi).total();
   EXPECT_LT(std::abs(head[0]), 1e-9 * std::abs(head[1]));
