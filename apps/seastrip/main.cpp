@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "seastrip 0.1.0");
   seastrip::cli::add_hydrostatics_command(app);
   seastrip::cli::add_sections_command(app);
+  seastrip::cli::add_section_command(app);
   seastrip::cli::add_barge_command(app);
   seastrip::cli::add_rao_command(app);
   seastrip::cli::add_hull_command(app);

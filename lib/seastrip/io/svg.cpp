@@ -118,4 +118,124 @@ std::string body_plan_svg(const std::vector<BodyPlanStation>& stations, const st
   return c.str();
 }
 
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  if (!(hi > lo)) return {lo};
+  const double raw = (hi - lo) / std::max(target, 1);
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = magnitude;
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * magnitude >= raw) {
+      step = m * magnitude;
+      break;
+    }
+  std::vector<double> ticks;
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step)
+    ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+  return ticks;
+}
+
+namespace {
+
+const char* palette(std::size_t i) {
+  static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+  return colours[i % 8];
+}
+
+std::string tick_label(double v) {
+  std::string s = fmt::format("{:.4g}", v);
+  return s == "-0" ? "0" : s;
+}
+
+}  // namespace
+
+std::string plot_svg(const std::vector<PlotPanel>& panels, int columns, const std::string& title) {
+  const int cols = std::max(1, columns);
+  const int rows = static_cast<int>((panels.size() + static_cast<std::size_t>(cols) - 1) / static_cast<std::size_t>(cols));
+  const double pw = 440, ph = 300, top = 40;
+  const double width = pw * cols, height = top + ph * std::max(rows, 1);
+  std::string body;
+  body += fmt::format(
+      "<text x=\"{:.1f}\" y=\"24\" font-family=\"sans-serif\" font-size=\"16\" text-anchor=\"middle\" "
+      "fill=\"#222\">{}</text>\n",
+      width / 2, xml_escape(title));
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const PlotPanel& panel = panels[p];
+    const double ox = pw * static_cast<double>(p % static_cast<std::size_t>(cols));
+    const double oy = top + ph * static_cast<double>(p / static_cast<std::size_t>(cols));
+    const double left = ox + 62, right = ox + pw - 16, up = oy + 28, down = oy + ph - 46;
+    double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+    for (const auto& ser : panel.series)
+      for (std::size_t i = 0; i < ser.x.size() && i < ser.y.size(); ++i) {
+        if (!std::isfinite(ser.x[i]) || !std::isfinite(ser.y[i])) continue;
+        x0 = std::min(x0, ser.x[i]);
+        x1 = std::max(x1, ser.x[i]);
+        y0 = std::min(y0, ser.y[i]);
+        y1 = std::max(y1, ser.y[i]);
+      }
+    if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+    if (panel.y_from_zero) y0 = std::min(y0, 0.0), y1 = std::max(y1, 0.0);
+    if (x1 <= x0) x1 = x0 + 1;
+    if (y1 <= y0) y1 = y0 + 1;
+    const std::vector<double> xt = nice_ticks(x0, x1), yt = nice_ticks(y0, y1);
+    x0 = std::min(x0, xt.front());
+    x1 = std::max(x1, xt.back());
+    y0 = std::min(y0, yt.front());
+    y1 = std::max(y1, yt.back());
+    auto X = [&](double v) { return left + (v - x0) / (x1 - x0) * (right - left); };
+    auto Y = [&](double v) { return down - (v - y0) / (y1 - y0) * (down - up); };
+    body += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#444\" stroke-width=\"0.8\"/>\n",
+                        left, up, right - left, down - up);
+    for (double t : xt) {
+      body += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#ddd\" stroke-width=\"0.6\"/>\n", X(t), up, down);
+      body += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-family=\"sans-serif\" font-size=\"10\" text-anchor=\"middle\" fill=\"#333\">{}</text>\n",
+                          X(t), down + 13, tick_label(t));
+    }
+    for (double t : yt) {
+      body += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"#ddd\" stroke-width=\"0.6\"/>\n", left, Y(t), right);
+      body += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-family=\"sans-serif\" font-size=\"10\" text-anchor=\"end\" fill=\"#333\">{}</text>\n",
+                          left - 4, Y(t) + 3.5, tick_label(t));
+    }
+    body += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-family=\"sans-serif\" font-size=\"12\" text-anchor=\"middle\" fill=\"#222\">{}</text>\n",
+                        0.5 * (left + right), up - 9, xml_escape(panel.title));
+    body += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-family=\"sans-serif\" font-size=\"11\" text-anchor=\"middle\" fill=\"#222\">{}</text>\n",
+                        0.5 * (left + right), down + 30, xml_escape(panel.x_label));
+    body += fmt::format("<text x=\"{0:.1f}\" y=\"{1:.1f}\" font-family=\"sans-serif\" font-size=\"11\" text-anchor=\"middle\" fill=\"#222\" transform=\"rotate(-90 {0:.1f} {1:.1f})\">{2}</text>\n",
+                        ox + 16, 0.5 * (up + down), xml_escape(panel.y_label));
+    for (std::size_t k = 0; k < panel.series.size(); ++k) {
+      const PlotSeries& ser = panel.series[k];
+      const std::string colour = ser.colour.empty() ? palette(k) : ser.colour;
+      std::string pts;
+      auto flush = [&] {
+        if (!pts.empty())
+          body += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"{}/>\n", pts, colour,
+                              ser.dashed ? " stroke-dasharray=\"5 3\"" : "");
+        pts.clear();
+      };
+      for (std::size_t i = 0; i < ser.x.size() && i < ser.y.size(); ++i) {
+        if (!std::isfinite(ser.y[i]) || !std::isfinite(ser.x[i])) {
+          flush();
+          continue;
+        }
+        if (ser.markers)
+          body += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2.5\" fill=\"none\" stroke=\"{}\"/>\n", X(ser.x[i]),
+                              Y(ser.y[i]), colour);
+        else
+          pts += fmt::format("{:.1f},{:.1f} ", X(ser.x[i]), Y(ser.y[i]));
+      }
+      flush();
+      // legend
+      const double ly = up + 12 + 13.0 * static_cast<double>(k);
+      body += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"1.5\"{}/>\n",
+                          right - 120, ly, right - 102, ly, colour, ser.dashed ? " stroke-dasharray=\"5 3\"" : "");
+      body += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-family=\"sans-serif\" font-size=\"10\" fill=\"#222\">{}</text>\n",
+                          right - 98, ly + 3.5, xml_escape(ser.label));
+    }
+  }
+  return fmt::format(
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\">\n"
+      "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n{2}</svg>\n",
+      width, height, body);
+}
+
 }  // namespace seastrip::io

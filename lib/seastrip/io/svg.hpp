@@ -45,6 +45,26 @@ struct BodyPlanStation {
   std::vector<WettedContour> loops;     // full cut loops (above and below water), (y, z) body frame
 };
 
+// Line plots: panels in a grid, each with axes, ticks, labels and a legend.
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;      // NaN in y breaks the line
+  std::string colour;            // empty: from the palette
+  bool dashed = false;
+  bool markers = false;          // small circles at the points (measured data)
+};
+
+struct PlotPanel {
+  std::string title, x_label, y_label;
+  std::vector<PlotSeries> series;
+  bool y_from_zero = true;       // include 0 in the y range
+};
+
+std::string plot_svg(const std::vector<PlotPanel>& panels, int columns, const std::string& title);
+
+// Tick positions for [lo, hi]: about `target` steps of 1, 2 or 5 times a power of ten.
+std::vector<double> nice_ticks(double lo, double hi, int target = 5);
+
 // The body plan as naval architects draw it: aft stations (x < 0) as their
 // starboard halves on the left, forward stations as their port halves on the
 // right, the waterline dashed, the centreline thin.

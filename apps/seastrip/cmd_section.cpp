@@ -1,0 +1,251 @@
+// seastrip section: the 2D hydrodynamics of one section by one method.
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include "commands.hpp"
+#include "seastrip/core/error.hpp"
+#include "seastrip/io/atomic_file.hpp"
+#include "seastrip/io/hull_files.hpp"
+#include "seastrip/io/svg.hpp"
+#include "seastrip/io/text_table.hpp"
+#include "seastrip/section/lewis.hpp"
+#include "seastrip/section/section_model.hpp"
+
+namespace seastrip::cli {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// A contour file: lines "y z" (comments after #), either the port half from the
+// keel on the centreplane (y = 0) up to the waterline (z = 0), or the whole
+// wetted contour from the starboard to the port waterline.
+Section read_contour(const std::string& path) {
+  const std::string text = io::read_text_file(path, "contour");
+  std::istringstream in(text);
+  std::vector<Point2> pts;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    double y = 0, z = 0;
+    if (!(words >> y)) continue;
+    std::string extra;
+    if (!(words >> z) || (words >> extra) || !std::isfinite(y) || !std::isfinite(z))
+      throw InputError(path, fmt::format("line {}", n), "expected two numbers 'y z' [m]");
+    if (z > 1e-9) throw InputError(path, fmt::format("line {}", n), fmt::format("z = {} is above the waterline (z <= 0)", z));
+    pts.emplace_back(y, z);
+  }
+  if (pts.size() < 2) throw InputError(path, "", "a contour needs at least two points");
+  try {
+    bool half = true;
+    for (const Point2& p : pts) half &= p.x() >= 0.0;
+    if (half) return section_from_port_half(pts);
+    WettedContour c;
+    c.points = pts;
+    return make_section({c});
+  } catch (const Error& e) {
+    throw InputError(path, "", e.what());
+  }
+}
+
+std::vector<Point2> semicircle_half(double r, int n) {
+  std::vector<Point2> h;
+  for (int i = 0; i <= n; ++i) {
+    const double t = 0.5 * pi * i / n;
+    h.emplace_back(r * std::sin(t), -r * std::cos(t));
+  }
+  h.front().x() = 0.0;
+  h.back().y() = 0.0;
+  return h;
+}
+
+std::vector<Point2> rectangle_half(double b, double t, int n) {
+  std::vector<Point2> h;
+  for (int i = 0; i <= n; ++i) h.emplace_back(0.5 * b * i / n, -t);
+  for (int i = 1; i <= n; ++i) h.emplace_back(0.5 * b, -t + t * i / n);
+  return h;
+}
+
+std::vector<double> parse_list(const std::string& text, std::size_t count, const char* option) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(x) || !(x > 0.0))
+      throw InputError("command line", option, fmt::format("expected positive numbers separated by commas, got '{}'", text));
+    v.push_back(x);
+  }
+  if (count > 0 && v.size() != count)
+    throw InputError("command line", option, fmt::format("expected {} numbers, got {}", count, v.size()));
+  return v;
+}
+
+}  // namespace
+
+void add_section_command(CLI::App& app) {
+  struct Options {
+    std::string method = "closefit";
+    std::string semicircle, rectangle, lewis, contour;
+    std::string omega;
+    double heading_deg = 90.0;
+    std::string plot;
+    OutputOptions output;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("section", "2D added mass, damping and wave force of one section");
+  cmd->add_option("--method", opt->method, "halfcircle | lewis | closefit")
+      ->check(CLI::IsMember({"halfcircle", "lewis", "closefit"}))
+      ->default_str("closefit");
+  auto* shapes = cmd->add_option_group("shape", "The section");
+  shapes->add_option("--semicircle", opt->semicircle, "R: a half-immersed circle of radius R [m]");
+  shapes->add_option("--rectangle", opt->rectangle, "B,T: a rectangle of breadth B and draft T [m]");
+  shapes->add_option("--lewis", opt->lewis, "B,T,SIGMA: the Lewis form of breadth B, draft T, area coefficient SIGMA");
+  shapes->add_option("--contour", opt->contour, "FILE: 'y z' lines, port half (keel to waterline) or the whole contour");
+  shapes->require_option(1);
+  cmd->add_option("--omega", opt->omega, "W1,W2,...: frequencies [rad/s] (default: 40 from 0.1 to 2 in omega sqrt(B/2g))");
+  cmd->add_option("--heading", opt->heading_deg, "Wave direction for the wave force [deg] (90: beam seas)")->default_str("90");
+  cmd->add_option("--plot", opt->plot, "Draw the non-dimensional coefficients against omega sqrt(B/2g) into this SVG");
+  add_output_options(*cmd, opt->output, true);
+
+  cmd->callback([opt] {
+    const Environment env;
+    Section section;
+    std::string shape;
+    std::optional<LewisForm> form;
+    if (!opt->semicircle.empty()) {
+      const double r = parse_list(opt->semicircle, 1, "--semicircle")[0];
+      section = section_from_port_half(semicircle_half(r, 64));
+      shape = fmt::format("semicircle R = {} m", r);
+    } else if (!opt->rectangle.empty()) {
+      const auto v = parse_list(opt->rectangle, 2, "--rectangle");
+      section = section_from_port_half(rectangle_half(v[0], v[1], 32));
+      shape = fmt::format("rectangle B = {} m, T = {} m", v[0], v[1]);
+    } else if (!opt->lewis.empty()) {
+      const auto v = parse_list(opt->lewis, 3, "--lewis");
+      try {
+        form = fit_lewis_form(v[0], v[1], v[2]);
+      } catch (const Error& e) {
+        throw InputError("command line", "--lewis", e.what());
+      }
+      warn(form->warnings);
+      section = section_from_port_half(form->port_half(128));
+      shape = fmt::format("Lewis form B = {} m, T = {} m, sigma = {} (a1 = {:.5f}, a3 = {:.5f})", v[0], v[1],
+                          form->area_coefficient, form->a1, form->a3);
+    } else {
+      section = read_contour(opt->contour);
+      shape = fmt::format("contour {} (B = {:.4g} m, T = {:.4g} m, sigma = {:.4f})", opt->contour,
+                          section.waterline_breadth, section.draft, section.area_coefficient);
+    }
+    const double B = section.waterline_breadth;
+    if (!(B > 0.0) || !(section.draft > 0.0)) throw InputError("command line", "shape", "the section has no breadth or draft");
+    std::vector<double> omega;
+    if (opt->omega.empty()) {
+      for (int i = 0; i < 40; ++i) omega.push_back((0.1 + 1.9 * i / 39.0) / std::sqrt(B / (2 * env.g)));
+    } else {
+      omega = parse_list(opt->omega, 0, "--omega");
+    }
+    const auto model = make_section_model(opt->method);
+    const double heading = opt->heading_deg * pi / 180.0;
+    std::vector<SectionCoefficients> c;
+    std::vector<SectionWaveForce> f;
+    std::vector<std::string> warnings;
+    for (double w : omega) {
+      std::unique_ptr<SectionSolution> s;
+      if (form && opt->method == "lewis")
+        s = static_cast<const LewisSectionModel&>(*model).solve(*form, w, env);
+      else
+        s = model->solve(section, w, env);
+      c.push_back(s->coefficients());
+      f.push_back(s->wave_force(heading));
+      for (auto& msg : s->warnings())
+        if (std::find(warnings.begin(), warnings.end(), msg) == warnings.end()) warnings.push_back(msg);
+    }
+    warn(warnings);
+
+    // Non-dimensional forms (as the reference data: rho A, A the section area,
+    // b with sqrt(B/2g), roll with (B/2)^2).
+    const double rA = env.rho * section.area, s = std::sqrt(B / (2 * env.g)), r2 = 0.25 * B * B;
+    if (!opt->plot.empty()) {
+      io::PlotPanel pa{"added mass", "omega sqrt(B/2g)", "a / (rho A), a44 / (rho A B^2/4)", {}, true};
+      io::PlotPanel pb{"damping", "omega sqrt(B/2g)", "b sqrt(B/2g) / (rho A)", {}, true};
+      std::vector<double> x;
+      for (double w : omega) x.push_back(w * s);
+      auto series = [&](const char* name, auto get, double scale) {
+        io::PlotSeries ser;
+        ser.label = name;
+        ser.x = x;
+        for (const auto& k : c) ser.y.push_back(get(k) / scale);
+        return ser;
+      };
+      pa.series = {series("a22", [](auto& k) { return k.a22; }, rA), series("a33", [](auto& k) { return k.a33; }, rA),
+                   series("a44", [](auto& k) { return k.a44; }, rA * r2)};
+      pb.series = {series("b22", [](auto& k) { return k.b22; }, rA / s), series("b33", [](auto& k) { return k.b33; }, rA / s),
+                   series("b44", [](auto& k) { return k.b44; }, rA * r2 / s)};
+      io::write_file_atomically(opt->plot, io::plot_svg({pa, pb}, 2, fmt::format("{}: {}", opt->method, shape)));
+    }
+
+    if (opt->output.format == Format::json) {
+      nlohmann::json j{{"method", opt->method}, {"shape", shape}, {"breadth", B}, {"draft", section.draft},
+                       {"area", section.area}, {"omega", omega}, {"heading_deg", opt->heading_deg}};
+      auto column = [&](auto get) {
+        std::vector<double> v;
+        for (const auto& k : c) v.push_back(get(k));
+        return v;
+      };
+      j["a22"] = column([](auto& k) { return k.a22; });
+      j["b22"] = column([](auto& k) { return k.b22; });
+      j["a33"] = column([](auto& k) { return k.a33; });
+      j["b33"] = column([](auto& k) { return k.b33; });
+      j["a44"] = column([](auto& k) { return k.a44; });
+      j["b44"] = column([](auto& k) { return k.b44; });
+      j["a24"] = column([](auto& k) { return k.a24; });
+      j["b24"] = column([](auto& k) { return k.b24; });
+      nlohmann::json fk = nlohmann::json::array(), df = nlohmann::json::array();
+      for (const auto& w : f) {
+        fk.push_back({{w.froude_krylov[0].real(), w.froude_krylov[0].imag()},
+                      {w.froude_krylov[1].real(), w.froude_krylov[1].imag()},
+                      {w.froude_krylov[2].real(), w.froude_krylov[2].imag()}});
+        df.push_back({{w.diffraction[0].real(), w.diffraction[0].imag()},
+                      {w.diffraction[1].real(), w.diffraction[1].imag()},
+                      {w.diffraction[2].real(), w.diffraction[2].imag()}});
+      }
+      j["froude_krylov"] = fk;  // [omega][sway, heave, roll][re, im], per unit wave amplitude
+      j["diffraction"] = df;
+      j["warnings"] = warnings;
+      emit(opt->output, to_text(j));
+      return;
+    }
+    io::TextTable t({"omega", "omega sqrt(B/2g)", "a22", "b22", "a33", "b33", "a44", "b44", "a24", "b24", "|F2|", "|F3|", "|F4|"});
+    for (std::size_t i = 0; i < omega.size(); ++i) {
+      const auto& k = c[i];
+      const auto tot = f[i].total();
+      auto e = [](double v) { return fmt::format("{:.5e}", v); };
+      t.add_row({fmt::format("{:.4f}", omega[i]), fmt::format("{:.4f}", omega[i] * s), e(k.a22), e(k.b22), e(k.a33),
+                 e(k.b33), e(k.a44), e(k.b44), e(k.a24), e(k.b24), e(std::abs(tot[0])), e(std::abs(tot[1])),
+                 e(std::abs(tot[2]))});
+    }
+    if (opt->output.format == Format::csv) {
+      emit(opt->output, t.csv());
+      return;
+    }
+    emit(opt->output, fmt::format("{} section, {}; per unit length about the waterline point; wave force per unit wave "
+                                  "amplitude at heading {} deg\n\n",
+                                  opt->method, shape, opt->heading_deg) +
+                          t.str() +
+                          "\nunits: a22, a33 kg/m; b22, b33 kg/(m s); a44 kg m; b44 kg m/s; a24 kg; b24 kg/s; F2, F3 N/m; F4 N\n");
+  });
+}
+
+}  // namespace seastrip::cli
