@@ -1,8 +1,9 @@
 # Close-fit (Frank) and its special functions.
 seastrip_test(test_exponential_integral SOURCES test_exponential_integral.cpp LINK seastrip_section)
 seastrip_test(test_closefit_green SOURCES test_closefit_green.cpp LINK seastrip_section)
-seastrip_test(test_closefit SOURCES test_closefit.cpp LINK seastrip_section VALIDATION)
-seastrip_test(test_closefit_lewis SOURCES test_closefit_lewis.cpp LINK seastrip_section VALIDATION)
+seastrip_test(test_closefit SOURCES test_closefit.cpp LINK seastrip_section)
+seastrip_test(test_closefit_validation SOURCES test_closefit_validation.cpp LINK seastrip_section VALIDATION)
+seastrip_test(test_closefit_lewis SOURCES test_closefit_lewis.cpp LINK seastrip_section)
 # Lewis forms and Ursell-Tasai (lewis.cpp), half-circle (half_circle.cpp).
 seastrip_test(test_lewis_form SOURCES test_lewis_form.cpp LINK seastrip_section VALIDATION)
 seastrip_test(test_lewis_radiation SOURCES test_lewis_radiation.cpp LINK seastrip_section VALIDATION)

@@ -1,0 +1,109 @@
+// Frank close-fit (close_fit.hpp) against published numbers.
+//
+// Validation data (copied to tests/data with their source lines):
+//  - semicircle_heave_ursell_multipole_computed.csv: Ursell (1949) multipole
+//    solution, converged to ~1e-5;
+//  - semicircle_sway_vugts1968_digitized.csv: Vugts (1968) theory curve, digitized
+//    from plots (1-3% reading error);
+//  - rectangle_infinite_fluid_added_mass_CA.csv: DNV-RP-H103 Table A-1 rectangle.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "test_closefit_shapes.hpp"
+
+namespace {
+
+using namespace closefit_test;
+
+// Rows of a reference CSV (first line '#' source, second line header).
+std::vector<std::vector<std::string>> read_csv(const std::string& name) {
+  std::ifstream in(std::string(SEASTRIP_SOURCE_DIR) + "/tests/data/" + name);
+  EXPECT_TRUE(in.good()) << name;
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(CloseFitValidation, SemicircleHeaveAgainstUrsellMultipoles) {
+  // 1%: the requirement; 64 panels on the half reach < 0.5% everywhere
+  // (the reference itself is converged to 1e-5, so all of it is ours).
+  const double R = 1.0, A = 0.5 * pi * R * R;
+  const CloseFit cf = close_fit(64);
+  const auto panels = cf.prepare(semicircle(R));
+  double worst = 0.0;
+  for (const auto& row : read_csv("semicircle_heave_ursell_multipole_computed.csv")) {
+    const double KR = std::stod(row[0]);
+    if (KR < 0.05 || KR > 3.0) continue;
+    const double omega = std::sqrt(KR * env.g / R);
+    const auto c = cf.solve(panels, omega, env)->coefficients();
+    const double a33 = c.a33 / (env.rho * A);
+    const double b33 = c.b33 / (env.rho * A) * std::sqrt(R / env.g);
+    const double ea = std::abs(a33 / std::stod(row[2]) - 1.0), eb = std::abs(b33 / std::stod(row[3]) - 1.0);
+    worst = std::max({worst, ea, eb});
+    EXPECT_LT(ea, 0.01) << "KR " << KR << " a33 " << a33 << " vs " << row[2];
+    EXPECT_LT(eb, 0.01) << "KR " << KR << " b33 " << b33 << " vs " << row[3];
+  }
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+TEST(CloseFitValidation, SemicircleSwayAgainstVugts) {
+  // Vugts' theory curve, digitized: 1-3% reading error. A reading error is a
+  // distance on the plot, so the tolerance is 3% of the value with a floor of
+  // 0.03 in the plotted non-dimensional units (2-3% of the axes' full scale,
+  // ~1.3 for a22 and ~0.9 for b22), where the curves run near zero.
+  const double R = 1.0, A = 0.5 * pi * R * R;
+  const CloseFit cf = close_fit(64);
+  const auto panels = cf.prepare(semicircle(R));
+  int checked = 0;
+  for (const auto& row : read_csv("semicircle_sway_vugts1968_digitized.csv")) {
+    if (row[1] != "theory" || (row[0] != "a22" && row[0] != "b22")) continue;
+    const double omega_nd = std::stod(row[2]);
+    const double KR = omega_nd * omega_nd;
+    if (KR < 0.05 || KR > 3.0) continue;
+    const double omega = omega_nd * std::sqrt(env.g / R);
+    const auto c = cf.solve(panels, omega, env)->coefficients();
+    const double value = row[0] == "a22" ? c.a22 / (env.rho * A) : c.b22 / (env.rho * A) * std::sqrt(R / env.g);
+    const double ref = std::stod(row[3]);
+    EXPECT_LT(std::abs(value - ref), std::max(0.03 * std::abs(ref), 0.03)) << row[0] << " at " << omega_nd;
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(CloseFitValidation, RectangleHighFrequencyHeaveAgainstDnv) {
+  // At omega -> inf the free surface is phi = 0, so the half-immersed section is
+  // half of its double body, a B x 2T rectangle in unbounded fluid moving across
+  // its B side: a33(inf) = C_A rho pi (B/2)^2 / 2 with a/b = B/(2T) (DNV-RP-H103
+  // Table A-1, DNV's C_A as recalled in the CSV, agreeing with its independent
+  // panel column within 0.6%). 1%: the requirement; corners clustered.
+  const auto rows = read_csv("rectangle_infinite_fluid_added_mass_CA.csv");
+  std::map<double, double> ca;
+  for (const auto& row : rows) ca[std::stod(row[0])] = std::stod(row[1]);
+  for (auto [B, T] : {std::pair{2.0, 1.0}, std::pair{4.0, 1.0}, std::pair{2.0, 2.0}}) {
+    const double a_over_b = B / (2.0 * T);
+    ASSERT_TRUE(ca.count(a_over_b)) << a_over_b;
+    const auto c = close_fit(64).infinite_frequency(rectangle(B, T), env);
+    const double expected = 0.5 * ca[a_over_b] * env.rho * pi * 0.25 * B * B;
+    EXPECT_NEAR(c.a33 / expected, 1.0, 0.01) << "B/T " << B / T;
+  }
+}
+
+}  // namespace
