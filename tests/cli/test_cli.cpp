@@ -398,6 +398,23 @@ TEST_F(CliBadInput, MeshOpenBelowTheWaterline) {
                        {"open.stl", "open below the waterline", "open edges", "z = -5 m"});
 }
 
+TEST_F(CliBadInput, BadOffsetTableNamesItsLine) {
+  dir.write("bad.offsets", "seastrip-offsets 1\nstation 0\n0 0\n0 -5\n4 5\nstation 10\n0 0\n0 5\n4 5\n");
+  expect_clean_failure(spoilt("mesh: box.stl", "offsets: bad.offsets"), {"bad.offsets", "line 4", "negative"});
+  dir.write("bad.pdstrip", "2 t 2.0\n0 3 0\n0 5 5\n0 0 4\n10 3 0\n0 5 5\n0 0\n");
+  expect_clean_failure(spoilt("mesh: box.stl", "offsets: bad.pdstrip\n  offsets_format: pdstrip"),
+                       {"bad.pdstrip", "line 7", "ends where"});
+}
+
+TEST_F(CliBadInput, WarningsGoToStderrAndStdoutStaysJson) {
+  // A given mass far from the displaced mass is not an error but is worth a warning.
+  const CliRun r = run({"hydrostatics", spoilt("  kg: 5.0\n", "  kg: 5.0\n  mass: 1.0\n").string(), "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_EQ(r.err.rfind("warning: ", 0), 0u) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j.at("warnings").empty());
+}
+
 TEST_F(CliBadInput, OutputIntoAMissingDirectoryLeavesNoFile) {
   const fs::path target = dir / "no-such-dir" / "out.json";
   for (const char* cmd : {"hydrostatics", "sections"}) {

@@ -7,6 +7,7 @@
 #include "seastrip/core/error.hpp"
 #include "seastrip/geometry/parametric.hpp"
 #include "seastrip/io/hull_files.hpp"
+#include "temp_dir.hpp"
 
 namespace seastrip::io {
 namespace {
@@ -242,6 +243,57 @@ INSTANTIATE_TEST_SUITE_P(
         BadOffsets{"NegativeYInSymmetric", "2 t 1.0\n0 2 0\n0 -1\n0 2\n1 2 0\n0 1\n0 2\n", "", "negative"},
         BadOffsets{"Empty", "  \n", "", "ends where the number of sections"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// ------------------------------------------------- through a case file
+
+// A 10 x 10 x 4 m box given as two end stations in each format, floated at
+// T = 2 m: the loft, the mesh route and the strip route must all give the box.
+class OffsetsThroughACase : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(OffsetsThroughACase, BoxHydrostatics) {
+  const testing::TempDir dir;
+  const auto [format, text] = GetParam();
+  dir.write("box.off-table", text);
+  const PreparedCase pc = prepare_case(read_case_file(dir.write(
+      "case.yaml", std::string("hull: {offsets: box.off-table, offsets_format: ") + format +
+                       "}\nloading: {draft: 2, kg: 2}\nanalysis: {strips: 10}\n")));
+  EXPECT_TRUE(pc.hull.report.closed());
+  EXPECT_NEAR(pc.floating.length_overall, 10.0, 1e-12);
+  EXPECT_NEAR(pc.floating.breadth_overall, 10.0, 1e-12);
+  EXPECT_NEAR(pc.floating.depth, 4.0, 1e-12);
+  for (const Hydrostatics* h : {&pc.from_mesh, &pc.from_strips}) {
+    EXPECT_NEAR(h->volume, 200.0, 1e-9);
+    EXPECT_NEAR(h->kb, 1.0, 1e-12);
+    EXPECT_NEAR(h->waterplane_area, 100.0, 1e-9);
+    EXPECT_NEAR(h->bmt, 100.0 / 24.0, 1e-9);  // B^2 / 12T
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Formats, OffsetsThroughACase,
+    ::testing::Values(std::pair{"seastrip", "seastrip-offsets 1\nstation 0\n0 0\n0 5\n4 5\nstation 10\n0 0\n0 5\n4 5\n"},
+                      std::pair{"pdstrip", "2 t 2.0\n0 3 0\n0 5 5\n0 0 4\n10 3 0\n0 5 5\n0 0 4\n"},
+                      std::pair{"pdstrip", "2 f 2.0\n0 4 0\n5 5 -5 -5\n4 0 0 4\n10 4 0\n5 5 -5 -5\n4 0 0 4\n"}));
+
+TEST(OffsetsThroughACaseErrors, NameTheOffsetFileAndLine) {
+  const testing::TempDir dir;
+  dir.write("bad.offsets", "seastrip-offsets 1\nstation 0\n0 0\n0 -5\n4 5\nstation 10\n0 0\n0 5\n4 5\n");
+  const auto case_path = dir.write("case.yaml", "hull: {offsets: bad.offsets}\nloading: {draft: 2, kg: 2}\n");
+  const InputError e = expect_input_error([&] { prepare_case(read_case_file(case_path)); });
+  EXPECT_EQ(e.source(), (dir / "bad.offsets").string());
+  EXPECT_EQ(e.location(), "line 4");
+  const InputError missing = expect_input_error([&] {
+    prepare_case(read_case_file(dir.write("case2.yaml", "hull: {offsets: none.offsets}\nloading: {draft: 2, kg: 2}\n")));
+  });
+  EXPECT_EQ(missing.source(), (dir / "none.offsets").string());
+  EXPECT_NE(missing.message().find("no such offset file"), std::string::npos) << missing.what();
+  // Stations not in increasing x: the loft refuses, reported against the file.
+  dir.write("backwards.offsets", "seastrip-offsets 1\nstation 10\n0 0\n4 5\nstation 0\n0 0\n4 5\n");
+  const InputError backwards = expect_input_error([&] {
+    prepare_case(read_case_file(dir.write("case3.yaml", "hull: {offsets: backwards.offsets}\nloading: {draft: 2, kg: 2}\n")));
+  });
+  EXPECT_EQ(backwards.source(), (dir / "backwards.offsets").string());
+}
 
 }  // namespace
 }  // namespace seastrip::io
