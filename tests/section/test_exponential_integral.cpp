@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
 
 namespace {
 
@@ -58,7 +59,9 @@ TEST(ExponentialIntegral, MatchesQuadratureOverTheComplexPlane) {
       EXPECT_LT(err, 1e-13) << "z = " << z;
     }
   }
-  RecordProperty("worst_relative_error", std::to_string(worst));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2e", worst);
+  RecordProperty("worst_relative_error", text);
 }
 
 TEST(ExponentialIntegral, SmoothAcrossTheSeriesFractionSwitch) {
