@@ -159,6 +159,9 @@ TEST(CloseFit, BeamSeaForcesLongWaveLimits) {
   const auto f = sol->wave_force(0.5 * pi);
   EXPECT_NEAR(std::abs(f.total()[1]) / (env.rho * env.g * B), 1.0, 1e-3);
   EXPECT_LT(std::abs(f.diffraction[1]) / (env.rho * env.g * B), 1e-3);
+  // Without speed the forward-speed form is the same.
+  const auto same = sol->wave_force_at_speed(0.5 * pi, sol->coefficients().omega);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(same.total()[j], f.total()[j]);
   // Head seas (beta = pi): no transverse wavenumber, no sway or roll force.
   const auto head = sol->wave_force(pi);
   EXPECT_LT(std::abs(head.total()[0]), 1e-12 * env.rho * env.g * B);

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "seastrip/section/close_fit.hpp"
 #include "seastrip/section/lewis.hpp"
@@ -63,9 +64,10 @@ TEST(CloseFitLewisCrossCheck, AgreesWithUrsellTasai) {
         // bow-quartering seas, on 1% of the mode's Froude-Krylov size.
         const auto lewis_solution = lewis.solve(form, omega, env);
         const auto close_fit_solution = cf.solve(panels, omega, env);
-        for (double beta : {0.5 * pi, 2.0 * pi / 3.0}) {
-          const auto f = close_fit_solution->wave_force(beta);
-          const auto l = lewis_solution->wave_force(beta);
+        // Also at forward speed: radiation at omega_e = omega, the wave at 1.3 omega.
+        for (auto [beta, omega_0] : {std::pair{0.5 * pi, omega}, std::pair{2.0 * pi / 3.0, omega}, std::pair{2.0 * pi / 3.0, 1.3 * omega}}) {
+          const auto f = close_fit_solution->wave_force_at_speed(beta, omega_0);
+          const auto l = lewis_solution->wave_force_at_speed(beta, omega_0);
           for (int j = 0; j < 3; ++j) {
             const double size = std::max(std::abs(l.froude_krylov[j]), std::abs(l.total()[j]));
             EXPECT_LT(std::abs(f.total()[j] - l.total()[j]), 0.01 * size)

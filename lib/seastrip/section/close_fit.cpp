@@ -357,19 +357,29 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
 }
 
 SectionWaveForce CloseFitSolution::wave_force(double heading_rad) const {
+  return wave_force_at_speed(heading_rad, coefficients_.omega);
+}
+
+SectionWaveForce CloseFitSolution::wave_force_at_speed(double heading_rad, double wave_frequency) const {
   // Incident wave zeta = e^{-i k_y y} at x = 0 (k_y = k sin beta), potential
   // Phi0 = (i g / omega) e^{k z} e^{-i k_y y}, pressure rho g e^{k z} e^{-i k_y y}.
   //  Froude-Krylov: F_j = -int p n_j ds.
   //  Diffraction (Salvesen, Tuck & Faltinsen 1970, sec. 4, by Green's theorem
   //  between the diffraction and the 2D radiation potential): F_j = -i omega rho
   //  int phi_j dPhi0/dn ds = rho g int phi_j (k n_z - i k_y n_y) e^{k z - i k_y y} ds.
-  // The 2D radiation potential is that of this frequency; for k_y = k (beam seas)
-  // the result is exact 2D theory (equal to the Haskind form from the far field).
+  // For k_y = k (beam seas, no speed) the result is exact 2D theory (equal to the
+  // Haskind form from the far field). With forward speed the radiation potentials
+  // are those of the encounter frequency omega_e (this solution) and the incident
+  // wave has omega_0: the diffraction pressure oscillates at omega_e, so rho g k =
+  // rho omega^2 above becomes rho omega_e omega_0 (STF 1970 sec. 3).
   const CloseFitSection& sec = *section_;
-  const double omega = coefficients_.omega;
-  const double k = omega * omega / g_;
+  const double omega_e = coefficients_.omega;
+  const double omega_0 = wave_frequency;
+  const double k = omega_0 * omega_0 / g_;
   const double ky = k * std::sin(heading_rad);
   const double rho_g = rho_ * g_;
+  const double sin_beta = std::sin(heading_rad);
+  const double diffraction_factor = rho_ * omega_e * omega_0;  // rho omega^2 = rho g k without speed
   SectionWaveForce force;
   const Index N = sec.body_panels();
   for (Index i = 0; i < N; ++i) {
@@ -387,7 +397,7 @@ SectionWaveForce CloseFitSolution::wave_force(double heading_rad) const {
       force.froude_krylov[0] += -rho_g * ny * E;
       force.froude_krylov[1] += -rho_g * nz * E;
       force.froude_krylov[2] += -rho_g * n4 * E;
-      const cd w = rho_g * cd(k * nz, -ky * ny) * E;
+      const cd w = diffraction_factor * cd(nz, -sin_beta * ny) * E;
       force.diffraction[0] += s * potential_(i, 0) * w;
       force.diffraction[1] += potential_(i, 1) * w;
       force.diffraction[2] += s * potential_(i, 2) * w;

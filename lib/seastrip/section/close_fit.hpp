@@ -92,6 +92,9 @@ class CloseFitSolution final : public SectionSolution {
  public:
   const SectionCoefficients& coefficients() const override { return coefficients_; }
   SectionWaveForce wave_force(double heading_rad) const override;
+  // Forward speed (STF 1970): radiation potentials of this solution's (encounter)
+  // frequency, incident wave of its own frequency omega_0, k_0 = omega_0^2 / g.
+  SectionWaveForce wave_force_at_speed(double heading_rad, double wave_frequency) const override;
 
   // Beyond the interface, for checks and for whoever wants them:
   double a42() const noexcept { return a42_; }  // -rho Re int phi_2 n_4: reciprocity partner of a24
