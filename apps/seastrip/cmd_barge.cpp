@@ -16,6 +16,12 @@
 #include "commands.hpp"
 #include "seastrip/barge/barge.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/geometry/parametric.hpp"
+#include "seastrip/geometry/slicer.hpp"
+#include "seastrip/io/text_table.hpp"
+#include "seastrip/motion/seakeeping.hpp"
+#include "seastrip/section/half_circle.hpp"
 
 namespace seastrip::cli {
 namespace {
@@ -45,6 +51,7 @@ struct BargeCommandOptions {
   double rho = 1025.0;
   double g = 9.81;
   std::string sweep;
+  bool compare = false;
   OutputOptions output;
 };
 
@@ -314,7 +321,139 @@ std::vector<Column> sweep_columns(bool with_wave) {
   return c;
 }
 
+// --compare: the strip engine on the same box, with half-circle (the same C_A
+// as the closed form), Lewis and close-fit strips, beside the closed form.
+// Heave and roll natural periods, and the RAO peaks over 0.1-2.5 rad/s (heave
+// in head and beam seas, roll in beam seas). The strip runs get the closed
+// form's roll damping ratio as extra linear roll damping; in heave they have
+// their own radiation damping, the closed form its --heave-damping-ratio.
+nlohmann::json compare_with_strips(const BargeCommandOptions& o, const nlohmann::json& closed) {
+  const double L = o.length, B = o.breadth, T = o.draft;
+  const double depth = std::isnan(o.depth) ? 1.5 * T : o.depth;
+  Environment env;
+  env.rho = o.rho;
+  env.g = o.g;
+  LoadingCondition lc;
+  lc.draft = T;
+  lc.kg = o.kg;
+  lc.gyration = {std::isnan(o.roll_gyration) ? 0.35 * B : o.roll_gyration, 0.25 * L, 0.25 * L};
+  const FloatingHull hull = place_in_body_frame(box_barge(L, B, depth), lc);
+  SeakeepingInput in;
+  in.strips = MeshSlicer(hull.mesh).strips({40, StripSpacing::uniform});
+  in.hydrostatics = evaluate_hydrostatics(integrate_wetted_mesh(hull.mesh), lc, hull.z_keel, env);
+  in.gyration = lc.gyration;
+  in.environment = env;
+  for (int i = 0; i < 80; ++i) in.omega.push_back(0.1 + 2.4 * i / 79.0);
+  in.headings = {std::numbers::pi, 0.5 * std::numbers::pi};
+  in.speeds = {0.0};
+  in.roll_damping_fraction = std::isnan(o.damping_ratio) ? o.roll_damping_ratio : o.damping_ratio;
+
+  auto peak = [&](const std::vector<double>& amp) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < amp.size(); ++i)
+      if (amp[i] > amp[best]) best = i;
+    return nlohmann::json{{"amplitude", amp[best]}, {"period", 2.0 * std::numbers::pi / in.omega[best]}};
+  };
+  nlohmann::json methods = nlohmann::json::object();
+  const double ca = closed["heave"]["added_mass_coefficient"].get<double>();
+  for (const char* name : {"halfcircle", "lewis", "closefit"}) {
+    std::unique_ptr<SectionModel> model;
+    if (std::string(name) == "halfcircle")
+      model = std::make_unique<HalfCircleSectionModel>(HalfCircleOptions{ca});
+    else
+      model = make_section_model(name);
+    const SeakeepingResult r = run_seakeeping(in, *model);
+    std::vector<double> heave_head, heave_beam, roll_beam;
+    for (std::size_t w = 0; w < in.omega.size(); ++w) {
+      heave_head.push_back(std::abs(r.motion[0][0][w](2)));
+      heave_beam.push_back(std::abs(r.motion[0][1][w](2)));
+      roll_beam.push_back(std::abs(r.motion[0][1][w](3)));
+    }
+    methods[name] = {{"heave_natural_period", r.heave.period}, {"roll_natural_period", r.roll.period},
+                     {"heave_added_mass", r.heave.added}, {"roll_added_inertia", r.roll.added},
+                     {"heave_peak_head", peak(heave_head)}, {"heave_peak_beam", peak(heave_beam)},
+                     {"roll_peak_beam", peak(roll_beam)}, {"warnings", r.warnings}};
+  }
+  // The closed form over the same frequencies.
+  {
+    BargeParticulars p;
+    p.length = L;
+    p.breadth = B;
+    p.draft = T;
+    p.kg = o.kg;
+    p.roll_gyration = lc.gyration.roll;
+    BargeOptions bo;
+    bo.heave_added_mass = ca_model(o.ca);
+    const Barge barge(p, bo, env);
+    const DampingSpec hd = DampingSpec::ratio(std::isnan(o.damping_ratio) ? o.heave_damping_ratio : o.damping_ratio);
+    const DampingSpec rd = DampingSpec::ratio(in.roll_damping_fraction);
+    std::vector<double> heave_head, heave_beam, roll_beam;
+    for (double w : in.omega) {
+      heave_head.push_back(barge.respond({1.0, w, std::numbers::pi, 0.0}, hd, rd).heave.amplitude);
+      const BargeResponse beam = barge.respond({1.0, w, 0.5 * std::numbers::pi, 0.0}, hd, rd);
+      heave_beam.push_back(beam.heave.amplitude);
+      roll_beam.push_back(beam.roll.amplitude);
+    }
+    methods["closed_form"] = {{"heave_natural_period", barge.heave_natural_period()},
+                              {"roll_natural_period", barge.roll_natural_period()},
+                              {"heave_added_mass", barge.heave_added_mass()},
+                              {"roll_added_inertia", barge.roll_added_inertia()},
+                              {"heave_peak_head", peak(heave_head)}, {"heave_peak_beam", peak(heave_beam)},
+                              {"roll_peak_beam", peak(roll_beam)}};
+  }
+  return {{"strips", in.strips.size()}, {"omega_range", {in.omega.front(), in.omega.back()}}, {"methods", methods}};
+}
+
+std::string compare_text(const nlohmann::json& c) {
+  const auto& m = c["methods"];
+  io::TextTable t({"quantity", "closed form", "halfcircle", "lewis", "closefit"});
+  auto row = [&](const std::string& label, auto get, double scale, const char* f) {
+    std::vector<std::string> cells{label};
+    const double ref = get(m["closed_form"]) * scale;
+    for (const char* k : {"closed_form", "halfcircle", "lewis", "closefit"}) {
+      const double v = get(m[k]) * scale;
+      std::string cell = fmt::format(fmt::runtime(f), v);
+      if (std::string(k) != "closed_form" && std::isfinite(ref) && ref != 0.0)
+        cell += fmt::format(" ({:+.1f}%)", 100.0 * (v - ref) / ref);
+      cells.push_back(cell);
+    }
+    t.add_row(cells);
+  };
+  auto num = [](const char* key) { return [key](const nlohmann::json& j) { return j[key].is_number() ? j[key].get<double>() : std::nan(""); }; };
+  auto sub = [](const char* key, const char* field) {
+    return [key, field](const nlohmann::json& j) { return j[key][field].get<double>(); };
+  };
+  row("heave natural period [s]", num("heave_natural_period"), 1.0, "{:.3f}");
+  row("roll natural period [s]", num("roll_natural_period"), 1.0, "{:.3f}");
+  row("heave added mass [kg]", num("heave_added_mass"), 1.0, "{:.4e}");
+  row("roll added inertia [kg m2]", num("roll_added_inertia"), 1.0, "{:.4e}");
+  row("heave RAO peak, head seas [m/m]", sub("heave_peak_head", "amplitude"), 1.0, "{:.3f}");
+  row("  at period [s]", sub("heave_peak_head", "period"), 1.0, "{:.2f}");
+  row("heave RAO peak, beam seas [m/m]", sub("heave_peak_beam", "amplitude"), 1.0, "{:.3f}");
+  row("  at period [s]", sub("heave_peak_beam", "period"), 1.0, "{:.2f}");
+  row("roll RAO peak, beam seas [deg/m]", sub("roll_peak_beam", "amplitude"), 180.0 / std::numbers::pi, "{:.3f}");
+  row("  at period [s]", sub("roll_peak_beam", "period"), 1.0, "{:.2f}");
+  return fmt::format("\nclosed form against the strip engine on the same box ({} strips; differences from the closed form)\n",
+                     c["strips"].get<int>()) + t.str() +
+         "(the peaks are searched over omega = 0.1-2.5 rad/s; for the closed form the peak of a 1 m wave is the RAO)\n";
+}
+
 void run(const BargeCommandOptions& o) {
+  if (o.compare) {
+    if (!o.sweep.empty()) throw InputError("command line", "--compare", "cannot be combined with --sweep");
+    if (o.output.format == Format::csv) throw InputError("command line", "--format", "csv needs --sweep");
+    Evaluation e = evaluate(o);
+    const nlohmann::json c = compare_with_strips(o, e.json);
+    if (o.output.format == Format::json) {
+      e.json["compare"] = c;
+      emit(o.output, to_text(e.json));
+      warn(e.warnings);
+    } else {
+      emit(o.output, single_text(e.json) + compare_text(c));
+      if (!o.output.path.empty()) warn(e.warnings);
+    }
+    return;
+  }
   if (o.sweep.empty()) {
     if (o.output.format == Format::csv)
       throw InputError("command line", "--format", "csv is a table: it needs --sweep");
@@ -406,6 +545,8 @@ void add_barge_command(CLI::App& app) {
   cmd->add_option("--sweep", opt->sweep,
                   "NAME=FROM:TO:N, NAME one of length, breadth, draft, kg, roll-gyration, wave-period, "
                   "wave-height, heading, speed: a table (text, CSV or JSON)");
+  cmd->add_flag("--compare", opt->compare,
+                "Also run the strip engine on the same box (half-circle, Lewis, close-fit strips) and show both");
   add_output_options(*cmd, opt->output, /*offer_csv=*/true);
   cmd->callback([opt]() { run(*opt); });
 }
