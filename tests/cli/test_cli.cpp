@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -258,6 +259,65 @@ TEST(CliSections, BodyPlanSvg) {
   EXPECT_GE(right, 20);
   // The table still goes to stdout.
   EXPECT_TRUE(contains(r.out, "40 strips")) << r.out;
+}
+
+// `seastrip hull`: the parametric hulls, written and read back by the user's route.
+TEST(CliHull, BoxWrittenAndFloated) {
+  const TempDir dir;
+  const CliRun w = run({"hull", "box", "--length", "100", "--breadth", "20", "--depth", "10", "-o", (dir / "b.obj").string()});
+  ASSERT_EQ(w.exit_code, 0) << describe(w);
+  EXPECT_TRUE(w.out.empty());
+  dir.write("b.yaml", "hull: {mesh: b.obj}\nloading: {draft: 5, kg: 5}\n");
+  const CliRun r = run({"hydrostatics", (dir / "b.yaml").string(), "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // OBJ text keeps enough digits for these round numbers.
+  EXPECT_NEAR(j.at("volume").get<double>(), L * B * T, 1e-9 * L * B * T);
+  EXPECT_NEAR(j.at("bmt").get<double>(), B * B / (12 * T), 1e-9);
+}
+
+TEST(CliHull, ClassicWigleyConvergesToItsClosedFormsAtSecondOrder) {
+  // Classic Wigley 2y/B = (1 - xi^2)(1 - zeta^2): V = (4/9) L B T, Awp = (2/3) L B,
+  // KB = 5T/8. The facets are chords of a curved surface, so the error falls
+  // as h^2: doubling stations and waterlines must divide it by about 4.
+  const TempDir dir;
+  const double l = 3.0, b = 0.3, t = 0.1875;
+  const double V = 4.0 / 9.0 * l * b * t, Awp = 2.0 / 3.0 * l * b, KB = 5.0 / 8.0 * t;
+  std::vector<std::array<double, 3>> errors;
+  for (const auto& [stations, waterlines] : {std::pair{"32", "12"}, std::pair{"64", "24"}}) {
+    const fs::path mesh = dir / (std::string("w") + stations + ".stl");
+    const CliRun w = run({"hull", "wigley", "--form", "classic", "--stations", stations, "--waterlines", waterlines, "-o",
+                          mesh.string()});
+    ASSERT_EQ(w.exit_code, 0) << describe(w);
+    const fs::path c = dir.write("w.yaml", "hull: {mesh: " + mesh.filename().string() + "}\nloading: {draft: 0.1875, kg: 0.1}\n");
+    const CliRun r = run({"hydrostatics", c.string(), "--format", "json"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    errors.push_back({j["volume"].get<double>() / V - 1, j["awp"].get<double>() / Awp - 1, j["kb"].get<double>() / KB - 1});
+  }
+  for (int q = 0; q < 3; ++q) {
+    SCOPED_TRACE(q == 0 ? "volume" : q == 1 ? "awp" : "kb");
+    // Measured: 4.4e-3 -> 1.09e-3 (volume), 1.6e-3 -> 4.0e-4 (awp), 8.3e-4 -> 2.1e-4 (kb).
+    EXPECT_LT(std::abs(errors[1][q]), 2e-3);
+    const double ratio = errors[0][q] / errors[1][q];
+    EXPECT_GT(ratio, 3.5);
+    EXPECT_LT(ratio, 4.5);
+  }
+}
+
+TEST(CliHull, BadOutput) {
+  const TempDir dir;
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"hull", "box", "--length", "1", "--breadth", "1", "--depth", "1", "-o", (dir / "no" / "x.stl").string()},
+        std::vector<std::string>{"hull", "box", "--length", "1", "--breadth", "1", "--depth", "1", "-o", (dir / "x.xyz").string()},
+        std::vector<std::string>{"hull", "box", "--length", "-1", "--breadth", "1", "--depth", "1", "-o", (dir / "x.stl").string()},
+        std::vector<std::string>{"hull", "cone", "-o", (dir / "x.stl").string()}}) {
+    const CliRun r = run(args);
+    EXPECT_GT(r.exit_code, 0) << describe(r);
+    EXPECT_TRUE(r.out.empty()) << describe(r);
+    EXPECT_FALSE(r.err.empty());
+  }
+  EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
 // ----------------------------------------------------------- bad input

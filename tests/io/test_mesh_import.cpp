@@ -128,6 +128,15 @@ TEST(MeshImport, BinaryStlFromWriteMesh) {
   EXPECT_TRUE(report.closed());
   EXPECT_GT(report.merged_vertices, 0) << "STL stores every corner per triangle; repair must merge them";
   EXPECT_NEAR(enclosed_volume(mesh), box_volume, 1e-12 * box_volume);
+
+  // Many CAD exporters start a binary STL's header with "solid" too; the size
+  // (84 + 50 n bytes) still says it is binary.
+  std::string solid_header = bytes;
+  solid_header.replace(0, 5, "solid");
+  TriangleMesh again = read_mesh(dir.write("solid_header.stl", solid_header));
+  EXPECT_EQ(again.triangle_count(), mesh.triangle_count());
+  repair(again);
+  EXPECT_NEAR(enclosed_volume(again), box_volume, 1e-12 * box_volume);
 }
 
 TEST(MeshImport, Obj) {
@@ -155,6 +164,44 @@ TEST(MeshImport, WriteMeshObjAndPlyReadBack) {
     EXPECT_NEAR(enclosed_volume(mesh), box_volume, 1e-9 * box_volume) << name;
   }
   EXPECT_THROW(write_mesh(dir / "box.xyz", box_barge(L, B, D)), InputError);
+}
+
+TEST(MeshImport, InwardFacingTrianglesAreTurnedOutward) {
+  // The same OBJ with every face wound the other way: repair must flip the
+  // whole surface, not report a negative volume.
+  std::string text = "o box\n";
+  for (int v = 0; v < 8; ++v) {
+    const auto p = corner(v);
+    text += fmt::format("v {} {} {}\n", p[0], p[1], p[2]);
+  }
+  for (const auto& q : box_quads) text += fmt::format("f {} {} {} {}\n", q[3] + 1, q[2] + 1, q[1] + 1, q[0] + 1);
+  TempDir dir;
+  TriangleMesh mesh = read_mesh(dir.write("inward.obj", text));
+  EXPECT_LT(enclosed_volume(mesh), 0.0) << "the file is wound inward";
+  const MeshReport report = repair(mesh);
+  EXPECT_TRUE(report.closed());
+  EXPECT_EQ(report.flipped_triangles, 12);
+  EXPECT_NEAR(enclosed_volume(mesh), box_volume, 1e-12 * box_volume);
+}
+
+TEST(MeshImport, SeveralObjectsInOneFileAreAllRead) {
+  // Two boxes side by side (a catamaran's demi-hulls), as two OBJ objects.
+  std::string text;
+  for (int hull = 0; hull < 2; ++hull) {
+    text += fmt::format("o demi_hull_{}\n", hull);
+    for (int v = 0; v < 8; ++v) {
+      const auto p = corner(v);
+      text += fmt::format("v {} {} {}\n", p[0], p[1] + (hull == 0 ? -2.0 : 2.0) * B, p[2]);
+    }
+    for (const auto& q : box_quads)
+      text += fmt::format("f {} {} {} {}\n", q[0] + 1 + 8 * hull, q[1] + 1 + 8 * hull, q[2] + 1 + 8 * hull,
+                          q[3] + 1 + 8 * hull);
+  }
+  TempDir dir;
+  TriangleMesh mesh = read_mesh(dir.write("twin.obj", text));
+  EXPECT_EQ(mesh.triangle_count(), 24);
+  EXPECT_TRUE(repair(mesh).closed());
+  EXPECT_NEAR(enclosed_volume(mesh), 2 * box_volume, 1e-12 * box_volume);
 }
 
 TEST(MeshImport, ScaleTurnsMillimetresIntoMetres) {

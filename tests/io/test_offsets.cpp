@@ -218,6 +218,23 @@ TEST(PdstripOffsets, GapSplitsASectionIntoPieces) {
   expect_point(pieces[1][1], 1.4, 2.0);
 }
 
+TEST(OffsetFiles, WindowsLineEndings) {
+  std::string crlf;
+  for (char ch : std::string(small_table)) {
+    if (ch == '\n') crlf += '\r';
+    crlf += ch;
+  }
+  const OffsetTable t = parse_seastrip_offsets(crlf, "crlf.offsets");
+  ASSERT_EQ(t.stations.size(), 3u);
+  expect_point(t.stations[0].half_pieces[0][2], 4.0, 3.0);
+  std::string pd;
+  for (char ch : std::string(pdstrip_sym)) {
+    if (ch == '\n') pd += '\r';
+    pd += ch;
+  }
+  EXPECT_EQ(parse_pdstrip_offsets(pd, "crlf.pdstrip").table.stations.size(), 3u);
+}
+
 class PdstripOffsetsErrors : public ::testing::TestWithParam<BadOffsets> {};
 
 TEST_P(PdstripOffsetsErrors, NameTheLine) {
