@@ -160,14 +160,32 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
     rankine_normal_[static_cast<std::size_t>(s)] = Eigen::MatrixXd::Zero(N, P);
     rankine_potential_[static_cast<std::size_t>(s)] = Eigen::MatrixXd::Zero(N, P);
   }
+  // Four field points per row: p, its image above the surface (for -ln r'), its
+  // mirror to starboard and the mirror's image; ln of the distance to each node is
+  // computed once and shared by the two panels that end there.
+  std::array<std::vector<double>, 4> node_log;
+  for (auto& v : node_log) v.resize(nodes_.size());
   for (Index i = 0; i < N; ++i) {
     const Point2& n = normal_[static_cast<std::size_t>(i)];
+    const Point2& p = mid_[static_cast<std::size_t>(i)];
+    const std::array<Point2, 4> x{p, Point2(p.x(), -p.y()), mirror(p), Point2(-p.x(), -p.y())};
+    for (std::size_t v = 0; v < 4; ++v) {
+      for (std::size_t k = 0; k < nodes_.size(); ++k) {
+        const double r = (x[v] - nodes_[k]).norm();
+        node_log[v][k] = r > 0.0 ? std::log(r) : 0.0;
+      }
+    }
     for (Index j = 0; j < N; ++j) {
-      const auto& pe = panel_end_[static_cast<std::size_t>(j)];
-      const Point2& a = ends_[static_cast<std::size_t>(pe[0])];
-      const Point2& b = ends_[static_cast<std::size_t>(pe[1])];
-      const RankinePanel direct = rankine_panel_integral(mid_[static_cast<std::size_t>(i)], a, b, i == j);
-      const RankinePanel image = rankine_panel_integral(mirror(mid_[static_cast<std::size_t>(i)]), a, b, false);
+      const std::size_t ka = static_cast<std::size_t>(j), kb = ka + 1;
+      const Point2& a = nodes_[ka];
+      const Point2& b = nodes_[kb];
+      LogPanel g[4];
+      for (std::size_t v = 0; v < 4; ++v) {
+        g[v] = log_panel_integral(x[v], a, b, node_log[v][ka], node_log[v][kb], v == 0 && i == j);
+      }
+      // ln r - ln r' at p (image: d/dz flips) and at the mirror point (d/dy flips).
+      const RankinePanel direct{g[0].value - g[1].value, g[0].d_dy - g[1].d_dy, g[0].d_dz + g[1].d_dz};
+      const RankinePanel image{g[2].value - g[3].value, g[2].d_dy - g[3].d_dy, g[2].d_dz + g[3].d_dz};
       const double dn_direct = n.x() * direct.d_dy + n.y() * direct.d_dz;
       const double dn_image = -n.x() * image.d_dy + n.y() * image.d_dz;
       rankine_normal_[0](i, j) = dn_direct + dn_image;

@@ -28,11 +28,15 @@ double sgn_imag(cd v) { return std::signbit(v.imag()) ? -1.0 : 1.0; }
 // panel subtends at p (signed with eta),
 //   int ln r ds = xi ln r0 - (xi - L) ln rL - L + eta theta,
 //   grad        = t ln(r0 / rL) + n theta.
-struct LogIntegral {
-  double value, d_dy, d_dz;
-};
+LogPanel log_integral(const Point2& p, const Point2& a, const Point2& b, bool on_panel) {
+  const double r0 = (p - a).norm(), rL = (p - b).norm();
+  return log_panel_integral(p, a, b, r0 > 0.0 ? std::log(r0) : 0.0, rL > 0.0 ? std::log(rL) : 0.0, on_panel);
+}
 
-LogIntegral log_panel_integral(const Point2& p, const Point2& a, const Point2& b, bool on_panel) {
+}  // namespace
+
+LogPanel log_panel_integral(const Point2& p, const Point2& a, const Point2& b, double log_ra, double log_rb,
+                            bool on_panel) {
   const Point2 d = b - a;
   const double L = d.norm();
   const Point2 t = d / L;
@@ -40,17 +44,11 @@ LogIntegral log_panel_integral(const Point2& p, const Point2& a, const Point2& b
   const Point2 pa = p - a;
   const double xi = pa.dot(t);
   const double eta = on_panel ? 0.0 : pa.dot(n);
-  const double r0 = pa.norm();
-  const double rL = (p - b).norm();
   const double theta = on_panel ? pi : std::atan2(L * eta, eta * eta + xi * (xi - L));
-  const double log_r0 = r0 > 0.0 ? std::log(r0) : 0.0;
-  const double log_rL = rL > 0.0 ? std::log(rL) : 0.0;
-  const double value = xi * log_r0 - (xi - L) * log_rL - L + eta * theta;
-  const double along = log_r0 - log_rL;
+  const double value = xi * log_ra - (xi - L) * log_rb - L + eta * theta;
+  const double along = log_ra - log_rb;
   return {value, t.x() * along + n.x() * theta, t.y() * along + n.y() * theta};
 }
-
-}  // namespace
 
 GreenValue deep_water_green(const Point2& field, const Point2& source, double K) {
   const double dy = field.x() - source.x();
@@ -71,8 +69,8 @@ GreenValue deep_water_green(const Point2& field, const Point2& source, double K)
 RankinePanel rankine_panel_integral(const Point2& field, const Point2& a, const Point2& b, bool on_panel) {
   // ln r' at p equals ln r at the mirror image p' = (y, -z), so the image part is
   // the same panel integral at p', with d/dz flipped.
-  const LogIntegral direct = log_panel_integral(field, a, b, on_panel);
-  const LogIntegral image = log_panel_integral(Point2(field.x(), -field.y()), a, b, false);
+  const LogPanel direct = log_integral(field, a, b, on_panel);
+  const LogPanel image = log_integral(Point2(field.x(), -field.y()), a, b, false);
   return {direct.value - image.value, direct.d_dy - image.d_dy, direct.d_dz + image.d_dz};
 }
 

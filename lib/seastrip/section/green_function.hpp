@@ -68,6 +68,22 @@ struct RankinePanel {
 RankinePanel rankine_panel_integral(const Point2& field, const Point2& a, const Point2& b,
                                     bool on_panel = false);
 
+// int_a^b ln|p - q| ds and its gradient in p (Hess & Smith 1964, constant-strength
+// source panel), with ln|p - a| and ln|p - b| given so that adjacent panels share
+// them (0 stands for ln 0 where p is a panel end: the x ln x terms vanish there).
+// With xi, eta the coordinates of p along t and along the normal n = (t_z, -t_y)
+// from a, and theta the angle the panel subtends at p (signed with eta),
+//   int ln r ds = xi ln|p - a| - (xi - L) ln|p - b| - L + eta theta,
+//   grad        = t (ln|p - a| - ln|p - b|) + n theta.
+// `on_panel`: p is the panel's midpoint, approached from the side of n (theta = pi).
+struct LogPanel {
+  double value = 0.0;
+  double d_dy = 0.0;
+  double d_dz = 0.0;
+};
+LogPanel log_panel_integral(const Point2& p, const Point2& a, const Point2& b, double log_ra, double log_rb,
+                            bool on_panel);
+
 // Phi, H and e^v at v = K (w) for one panel end (field point p, panel end e).
 struct WaveEndpoint {
   std::complex<double> phi{};  // Phi(v)
