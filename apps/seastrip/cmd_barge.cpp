@@ -19,6 +19,8 @@
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/geometry/parametric.hpp"
 #include "seastrip/geometry/slicer.hpp"
+#include "seastrip/io/atomic_file.hpp"
+#include "seastrip/io/svg.hpp"
 #include "seastrip/io/text_table.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 #include "seastrip/section/half_circle.hpp"
@@ -52,6 +54,7 @@ struct BargeCommandOptions {
   double g = 9.81;
   std::string sweep;
   bool compare = false;
+  std::string plot;
   OutputOptions output;
 };
 
@@ -480,6 +483,29 @@ void run(const BargeCommandOptions& o) {
     rows.push_back(std::move(e.json));
   }
   const bool with_wave = !std::isnan(o.wave_period) || sweep.name == "wave-period";
+  if (!o.plot.empty()) {
+    // Natural periods and, with a wave, the amplitudes against the swept parameter.
+    auto series = [&](const char* label, const char* dof, const char* key, double scale) {
+      io::PlotSeries ser;
+      ser.label = label;
+      ser.x = sweep.values;
+      for (const auto& row : rows) {
+        const auto& v = row[dof][key];
+        ser.y.push_back(v.is_number() ? v.get<double>() * scale : std::nan(""));
+      }
+      return ser;
+    };
+    std::vector<io::PlotPanel> panels{{"natural periods", sweep.name, "s",
+                                       {series("heave", "heave", "natural_period", 1.0),
+                                        series("roll", "roll", "natural_period", 1.0)},
+                                       true}};
+    if (with_wave) {
+      panels.push_back({"heave amplitude", sweep.name, "m", {series("heave", "heave", "amplitude", 1.0)}, true});
+      panels.push_back({"roll amplitude", sweep.name, "deg", {series("roll", "roll", "amplitude", 1.0 / kDeg)}, true});
+    }
+    io::write_file_atomically(o.plot, io::plot_svg(panels, static_cast<int>(panels.size()),
+                                                   fmt::format("barge closed forms: sweep of {}", sweep.name)));
+  }
   if (o.output.format == Format::json) {
     emit(o.output, to_text({{"sweep", {{"parameter", sweep.name}, {"values", sweep.values}}}, {"rows", rows}}));
   } else {
@@ -545,6 +571,7 @@ void add_barge_command(CLI::App& app) {
   cmd->add_option("--sweep", opt->sweep,
                   "NAME=FROM:TO:N, NAME one of length, breadth, draft, kg, roll-gyration, wave-period, "
                   "wave-height, heading, speed: a table (text, CSV or JSON)");
+  cmd->add_option("--plot", opt->plot, "With --sweep: draw the sweep into this SVG file");
   cmd->add_flag("--compare", opt->compare,
                 "Also run the strip engine on the same box (half-circle, Lewis, close-fit strips) and show both");
   add_output_options(*cmd, opt->output, /*offer_csv=*/true);
