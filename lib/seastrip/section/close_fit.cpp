@@ -229,6 +229,25 @@ std::shared_ptr<const CloseFitSection> CloseFit::prepare(const Section& section)
   return std::make_shared<const CloseFitSection>(section, options_);
 }
 
+namespace {
+class PanelledSection final : public PreparedSection {
+ public:
+  PanelledSection(const CloseFit& model, std::shared_ptr<const CloseFitSection> panels)
+      : model_(model), panels_(std::move(panels)) {}
+  std::unique_ptr<SectionSolution> solve(double omega, const Environment& env) const override {
+    return model_.solve(panels_, omega, env);
+  }
+
+ private:
+  const CloseFit& model_;
+  std::shared_ptr<const CloseFitSection> panels_;
+};
+}  // namespace
+
+std::unique_ptr<PreparedSection> CloseFit::prepare_section(const Section& section) const {
+  return std::make_unique<PanelledSection>(*this, prepare(section));
+}
+
 std::unique_ptr<SectionSolution> CloseFit::solve(const Section& section, double omega, const Environment& env) const {
   return solve(prepare(section), omega, env);
 }

@@ -126,6 +126,8 @@ class CloseFit final : public SectionModel {
   std::unique_ptr<SectionSolution> solve(const Section& section, double omega,
                                          const Environment& env) const override;
   SectionCoefficients infinite_frequency(const Section& section, const Environment& env) const override;
+  // Panels the section once (prepare()), for strip theory's many frequencies.
+  std::unique_ptr<PreparedSection> prepare_section(const Section& section) const override;
 
   // The same in two steps, to panel a section once and solve it at many frequencies.
   // Throws Error for sections the method does not take yet (asymmetric, several

@@ -74,6 +74,15 @@ class SectionSolution {
   virtual std::vector<std::string> warnings() const { return {}; }
 };
 
+// A section made ready to be solved at many frequencies: a method that has
+// frequency-independent work (close-fit's panelling and Rankine influence
+// matrices) does it once here. Strip theory keeps one per strip.
+class PreparedSection {
+ public:
+  virtual ~PreparedSection() = default;
+  virtual std::unique_ptr<SectionSolution> solve(double omega, const Environment& env) const = 0;
+};
+
 class SectionModel {
  public:
   virtual ~SectionModel() = default;
@@ -82,6 +91,11 @@ class SectionModel {
   // wrong) for a section the method cannot take.
   virtual std::unique_ptr<SectionSolution> solve(const Section& section, double omega,
                                                  const Environment& env) const = 0;
+  // The section prepared for solving at many frequencies. The default keeps a
+  // copy of the section and calls solve(section, omega, env); the model must
+  // outlive what it returns. Throws Error, as solve() would, for a section the
+  // method cannot take.
+  virtual std::unique_ptr<PreparedSection> prepare_section(const Section& section) const;
   // Infinite-frequency added masses (a22, a33, a44, a24; b = 0), where the method has them.
   virtual SectionCoefficients infinite_frequency(const Section& section, const Environment& env) const = 0;
 };

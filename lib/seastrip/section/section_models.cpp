@@ -7,6 +7,25 @@
 #include "seastrip/section/section_model.hpp"
 
 namespace seastrip {
+namespace {
+
+class SectionCopy final : public PreparedSection {
+ public:
+  SectionCopy(const SectionModel& model, Section section) : model_(model), section_(std::move(section)) {}
+  std::unique_ptr<SectionSolution> solve(double omega, const Environment& env) const override {
+    return model_.solve(section_, omega, env);
+  }
+
+ private:
+  const SectionModel& model_;
+  Section section_;
+};
+
+}  // namespace
+
+std::unique_ptr<PreparedSection> SectionModel::prepare_section(const Section& section) const {
+  return std::make_unique<SectionCopy>(*this, section);
+}
 
 std::unique_ptr<SectionModel> make_section_model(std::string_view method) {
   if (method == "halfcircle") return std::make_unique<HalfCircleSectionModel>();

@@ -69,6 +69,16 @@ StripTheory::StripTheory(std::vector<Strip> strips, const SectionModel& model, E
     max_area = std::max(max_area, s.section.area);
   }
   x_aft_ = strips_.front().x - 0.5 * strips_.front().length;
+  // Frequency-independent work per strip, once (close-fit panels its sections here).
+  prepared_.resize(strips_.size());
+  for (std::size_t i = 0; i < strips_.size(); ++i) {
+    if (strips_[i].section.empty()) continue;
+    try {
+      prepared_[i] = model_.prepare_section(strips_[i].section);
+    } catch (const Error& e) {
+      throw Error(fmt::format("strip {} at x = {:.4g} m ({} method): {}", i + 1, strips_[i].x, model_.name(), e.what()));
+    }
+  }
   if (options_.transom_terms && strips_.front().section.area > options_.transom_area_fraction * max_area) transom_ = 0;
 }
 
@@ -95,9 +105,9 @@ const StripTheory::SectionSet& StripTheory::sections_at(double frequency) const 
     try {
       for (std::size_t i; (i = next.fetch_add(1)) < n;) {
         const Strip& s = strips_[i];
-        if (s.section.empty()) continue;
+        if (!prepared_[i]) continue;
         try {
-          set->solutions[i] = model_.solve(s.section, frequency, env_);
+          set->solutions[i] = prepared_[i]->solve(frequency, env_);
         } catch (const Error& e) {
           throw Error(fmt::format("strip {} at x = {:.4g} m ({} method): {}", i + 1, s.x, model_.name(), e.what()));
         }

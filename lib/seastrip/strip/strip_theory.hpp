@@ -105,6 +105,7 @@ class StripTheory {
   double x_aft_ = 0.0;  // aft end of the immersed length (x_A of STF)
   int transom_ = -1;    // strip standing for the transom section, or -1
 
+  std::vector<std::unique_ptr<PreparedSection>> prepared_;  // per strip; null for empty strips
   mutable std::mutex mutex_;
   mutable std::map<double, std::unique_ptr<SectionSet>> cache_;
   mutable std::vector<std::string> warnings_;
