@@ -20,6 +20,7 @@
 #include "seastrip/geometry/parametric.hpp"
 #include "seastrip/geometry/slicer.hpp"
 #include "seastrip/io/atomic_file.hpp"
+#include "seastrip/io/hull_files.hpp"
 #include "seastrip/io/svg.hpp"
 #include "seastrip/io/text_table.hpp"
 #include "seastrip/motion/seakeeping.hpp"
@@ -55,6 +56,7 @@ struct BargeCommandOptions {
   std::string sweep;
   bool compare = false;
   std::string plot;
+  std::string case_path;  // a case file with a box hull, instead of the dimensions
   OutputOptions output;
 };
 
@@ -441,7 +443,36 @@ std::string compare_text(const nlohmann::json& c) {
          "(the peaks are searched over omega = 0.1-2.5 rad/s; for the closed form the peak of a 1 m wave is the RAO)\n";
 }
 
-void run(const BargeCommandOptions& o) {
+// `seastrip barge CASE`: the dimensions, draft, KG, roll radius and density of
+// a case whose hull is a box (its displaced volume equals L B T of its
+// bounding box within 0.1%, and it floats without trim). Dimensions given on
+// the command line as well win over the case's.
+void take_case(BargeCommandOptions& o) {
+  const io::PreparedCase pc = io::prepare_case(io::read_case_file(o.case_path));
+  const auto& f = pc.floating;
+  const double L = f.length_overall, B = f.breadth_overall, T = pc.case_file.loading.draft;
+  if (pc.case_file.loading.trim != 0.0)
+    throw InputError(o.case_path, "loading.trim_deg", "the barge closed forms take an even-keel barge (trim 0)");
+  if (std::abs(pc.from_mesh.volume - L * B * T) > 1e-3 * L * B * T)
+    throw InputError(pc.hull.source, "",
+                     fmt::format("the hull is not a box: it displaces {:.6g} m3, its bounding box L B T = {:.6g} m3",
+                                 pc.from_mesh.volume, L * B * T));
+  auto set = [](double& target, double value) {
+    if (std::isnan(target)) target = value;
+  };
+  set(o.length, L);
+  set(o.breadth, B);
+  set(o.draft, T);
+  set(o.depth, f.depth);
+  set(o.kg, pc.case_file.loading.kg);
+  if (pc.case_file.loading.gyration.roll > 0.0) set(o.roll_gyration, pc.case_file.loading.gyration.roll);
+  o.rho = pc.case_file.environment.rho;
+  o.g = pc.case_file.environment.g;
+}
+
+void run(const BargeCommandOptions& given) {
+  BargeCommandOptions o = given;
+  if (!o.case_path.empty()) take_case(o);
   if (o.compare) {
     if (!o.sweep.empty()) throw InputError("command line", "--compare", "cannot be combined with --sweep");
     if (o.output.format == Format::csv) throw InputError("command line", "--format", "csv needs --sweep");
@@ -543,6 +574,7 @@ void add_barge_command(CLI::App& app) {
   auto opt = std::make_shared<BargeCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "barge", "Closed-form heave and roll of a box barge (the seed report's model)");
+  cmd->add_option("case", opt->case_path, "Case file whose hull is a box (instead of --length ... --kg)");
   cmd->add_option("--length", opt->length, "Length L [m]");
   cmd->add_option("--breadth", opt->breadth, "Breadth B [m]");
   cmd->add_option("--draft", opt->draft, "Draft D [m]");
