@@ -13,14 +13,6 @@
 namespace seastrip {
 namespace {
 
-using EdgeKey = std::uint64_t;
-
-EdgeKey edge_key(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<EdgeKey>(lo) << 32) | hi;
-}
-
 double diagonal(const TriangleMesh& mesh) {
   const Eigen::AlignedBox3d box = mesh.bounding_box();
   return box.isEmpty() ? 0.0 : box.diagonal().norm();

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,15 @@ struct TriangleMesh {
   Eigen::Vector3d vertex(Eigen::Index i) const { return vertices.row(i).transpose(); }
   Eigen::AlignedBox3d bounding_box() const;
 };
+
+// The key of the undirected edge between vertices a and b, for the hash maps
+// that find a mesh's neighbours (repair) and chain its cuts (slicer).
+using EdgeKey = std::uint64_t;
+inline EdgeKey edge_key(int a, int b) {
+  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
+  return (static_cast<EdgeKey>(lo) << 32) | hi;
+}
 
 // Concatenates meshes (vertex indices are offset, nothing is merged).
 TriangleMesh concatenate(const std::vector<TriangleMesh>& parts);

@@ -13,13 +13,6 @@
 namespace seastrip {
 namespace {
 
-using EdgeKey = std::uint64_t;
-EdgeKey edge_key(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<EdgeKey>(lo) << 32) | hi;
-}
-
 // One piece of the cut: the segment a triangle leaves on the plane, from the
 // point on edge `from` to the point on edge `to`, directed so that the body
 // lies on its left in the (y, z) plane (counter-clockwise loops round solid).
@@ -115,54 +108,20 @@ Point2 waterline_crossing(const Point2& a, const Point2& b) {
   return Point2(a.x() + s * (b.x() - a.x()), 0.0);
 }
 
-// The parts of a cut loop at or below z = 0, each from where it enters the
-// water to where it leaves. A loop entirely below is kept whole and closed.
-void clip_at_waterline(const WettedContour& loop, std::vector<WettedContour>& out) {
-  const auto& p = loop.points;
-  const std::size_t n = p.size();
-  if (n < 2) return;
+// The parts of an open run at or below z = 0, each from where it enters the
+// water to where it leaves (or to the run's end, where the mesh is open).
+void clip_run(const std::vector<Point2>& p, std::vector<WettedContour>& out) {
   auto wet = [](const Point2& q) { return q.y() <= kWaterlineSnap; };
-  if (loop.closed) {
-    std::size_t dry = n;
-    for (std::size_t i = 0; i < n; ++i)
-      if (!wet(p[i])) {
-        dry = i;
-        break;
-      }
-    if (dry == n) {
-      if (n >= 3) out.push_back(loop);
-      return;
-    }
-    // Walk once round, starting from a dry point.
-    WettedContour piece;
-    for (std::size_t k = 1; k <= n; ++k) {
-      const Point2& a = p[(dry + k - 1) % n];
-      const Point2& b = p[(dry + k) % n];
-      if (!wet(a) && wet(b)) {
-        piece = WettedContour{};
-        push_distinct(piece.points, waterline_crossing(a, b));
-        if (b.y() < 0.0) push_distinct(piece.points, b);
-      } else if (wet(a) && wet(b)) {
-        push_distinct(piece.points, b);
-      } else if (wet(a) && !wet(b)) {
-        push_distinct(piece.points, waterline_crossing(a, b));
-        if (piece.points.size() >= 2) out.push_back(std::move(piece));
-        piece = WettedContour{};
-      }
-    }
-    return;
-  }
-  // An open run (the mesh is open, normally along the waterline).
   WettedContour piece;
   bool inside = wet(p[0]);
   if (inside) push_distinct(piece.points, Point2(p[0].x(), std::min(p[0].y(), 0.0)));
-  for (std::size_t i = 1; i < n; ++i) {
+  for (std::size_t i = 1; i < p.size(); ++i) {
     const Point2& a = p[i - 1];
     const Point2& b = p[i];
     if (!wet(a) && wet(b)) {
       piece = WettedContour{};
       push_distinct(piece.points, waterline_crossing(a, b));
-      push_distinct(piece.points, b);
+      if (b.y() < 0.0) push_distinct(piece.points, b);
       inside = true;
     } else if (wet(a) && wet(b)) {
       push_distinct(piece.points, b);
@@ -174,6 +133,33 @@ void clip_at_waterline(const WettedContour& loop, std::vector<WettedContour>& ou
     }
   }
   if (inside && piece.points.size() >= 2) out.push_back(std::move(piece));
+}
+
+// The wetted parts of a cut loop. A closed loop entirely below the water is
+// kept whole; one that leaves the water is opened at a dry point and clipped
+// as a run from there once round.
+void clip_at_waterline(const WettedContour& loop, std::vector<WettedContour>& out) {
+  const auto& p = loop.points;
+  const std::size_t n = p.size();
+  if (n < 2) return;
+  if (!loop.closed) {
+    clip_run(p, out);
+    return;
+  }
+  std::size_t dry = n;
+  for (std::size_t i = 0; i < n; ++i)
+    if (p[i].y() > kWaterlineSnap) {
+      dry = i;
+      break;
+    }
+  if (dry == n) {
+    if (n >= 3) out.push_back(loop);
+    return;
+  }
+  std::vector<Point2> run;
+  run.reserve(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) run.push_back(p[(dry + k) % n]);
+  clip_run(run, out);
 }
 
 Section make_wetted_section(const std::vector<WettedContour>& loops) {
