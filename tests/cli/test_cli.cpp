@@ -374,6 +374,12 @@ TEST_F(CliBadInput, UnreadableCaseFile) {
   expect_clean_failure(p, {p.string(), "cannot read"});
 }
 
+TEST_F(CliBadInput, UnreadableMeshFile) {
+  if (geteuid() == 0) GTEST_SKIP() << "running as root (as in CI): root reads a file whatever its permission bits";
+  ASSERT_EQ(chmod((dir / "box.stl").c_str(), 0), 0);
+  expect_clean_failure(spoilt("name:", "name:"), {(dir / "box.stl").filename().string(), "cannot read"});
+}
+
 TEST_F(CliBadInput, EmptyCaseFile) { expect_clean_failure(dir.write("case.yaml", ""), {"case.yaml", "empty"}); }
 
 TEST_F(CliBadInput, InvalidYaml) {
