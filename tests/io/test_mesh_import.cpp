@@ -344,6 +344,34 @@ TEST(BadMesh, NanAndInfCoordinatesNameTheFileAndVertex) {
   }
 }
 
+TEST(BadMesh, NanInObjOffAndPly) {
+  // Every text reader must pass the NaN through (not read it as 0) for repair
+  // to refuse it. The vertex number in the message is assimp's, which for OBJ
+  // is not the file's, so only the words are checked here.
+  TempDir dir;
+  const std::pair<const char*, std::string> files[] = {{"bad.obj", obj()}, {"bad.off", off()}, {"bad.ply", ply()}};
+  for (const auto& [name, good] : files) {
+    SCOPED_TRACE(name);
+    std::string text = good;
+    // The x of corner 1 is L = 6, the only "6 " at the start of a coordinate triple.
+    const auto pos = text.find("\n6 ");
+    const auto vpos = text.find("v 6 ");
+    ASSERT_TRUE(pos != std::string::npos || vpos != std::string::npos);
+    if (vpos != std::string::npos)
+      text.replace(vpos, 3, "v nan");
+    else
+      text.replace(pos + 1, 1, "nan");
+    dir.write(name, text);
+    try {
+      prepare_case(read_case_file(write_case(dir, name, 1.0)));
+      FAIL() << "NaN accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.source(), (dir / name).string());
+      EXPECT_NE(std::string(e.what()).find("non-finite coordinate (nan"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(BadMesh, EmptyMeshFileThroughACase) {
   TempDir dir;
   dir.write("empty.obj", "");
