@@ -25,6 +25,7 @@
 #include "seastrip/io/text_table.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 #include "seastrip/section/half_circle.hpp"
+#include "seastrip/section/lewis.hpp"
 
 namespace seastrip::cli {
 namespace {
@@ -50,6 +51,7 @@ struct BargeCommandOptions {
   double roll_damping_ratio = 0.05;
   CaOption ca = CaOption::seed;
   double roll_added_coefficient = kNan;
+  bool roll_added_lewis = false;
   double roll_added_inertia = kNan;
   double rho = 1025.0;
   double g = 9.81;
@@ -184,6 +186,17 @@ Evaluation evaluate(const BargeCommandOptions& o) {
   bo.heave_added_mass = ca_model(o.ca);
   if (!std::isnan(o.roll_added_coefficient))
     bo.roll_added_inertia = RollAddedInertia::from_coefficient(o.roll_added_coefficient);
+  else if (o.roll_added_lewis) {
+    // The Lewis form of the rectangle (sigma = 1) at infinite frequency, the
+    // closed form of lewis.hpp: roll about the waterline point and the sway
+    // coupling, moved to G by the barge module. The frequency-free limit suits
+    // a model whose other added mass (heave, C_A) is frequency free too.
+    Environment env0;
+    env0.rho = o.rho;
+    env0.g = o.g;
+    const SectionCoefficients c = lewis_infinite_frequency(fit_lewis_form(o.breadth, o.draft, 1.0), env0);
+    bo.roll_added_inertia = RollAddedInertia::from_section(c.a44, c.a24, c.a22);
+  }
   else if (!std::isnan(o.roll_added_inertia))
     bo.roll_added_inertia = RollAddedInertia::from_total(o.roll_added_inertia);
   Environment env;
@@ -596,8 +609,12 @@ void add_barge_command(CLI::App& app) {
       ->default_str("seed");
   auto* coefficient = cmd->add_option("--roll-added-coefficient", opt->roll_added_coefficient,
                                       "Roll added inertia as a fraction of I44 (default: half circle about G)");
-  cmd->add_option("--roll-added-inertia", opt->roll_added_inertia, "Roll added inertia about G [kg m^2]")
+  auto* total = cmd->add_option("--roll-added-inertia", opt->roll_added_inertia, "Roll added inertia about G [kg m^2]")
       ->excludes(coefficient);
+  cmd->add_flag("--roll-added-lewis", opt->roll_added_lewis,
+                "Roll added inertia from the Lewis form of the barge's section (infinite frequency), moved to G")
+      ->excludes(coefficient)
+      ->excludes(total);
   cmd->add_option("--rho", opt->rho, "Water density [kg/m^3]")->default_str("1025");
   cmd->add_option("--g", opt->g, "Gravity [m/s^2]")->default_str("9.81");
   cmd->add_option("--sweep", opt->sweep,
