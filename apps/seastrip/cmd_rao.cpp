@@ -157,7 +157,7 @@ std::string rao_svg(const Run& run) {
           const std::complex<double> x = run.result.motion[s][b][w](d);
           sa.x.push_back(c.analysis.omega[w]);
           sp.x.push_back(c.analysis.omega[w]);
-          sa.y.push_back(std::abs(x) * (rot ? deg : 1.0));
+          sa.y.push_back(std::abs(x) < 1e-9 ? 0.0 : std::abs(x) * (rot ? deg : 1.0));  // rounding noise as 0
           // A motion the heading cannot excite has no phase worth drawing.
           const double phase = std::abs(x) < 1e-9 ? std::nan("") : std::arg(x) * deg;
           // Break the line where the phase wraps through +-180 deg rather than draw the jump.

@@ -12,5 +12,4 @@ analysis:
   strips: 40
   omega: {from: 2.0, to: 14.0, count: 61}
   headings_deg: [180]
-  # Fn = 0.2 and 0.3 (U = 1.085, 1.628 m/s) once the section methods give wave forces at speed
-  speeds: [0.0]
+  speeds: [0.0, 1.085, 1.628]   # Fn = 0, 0.2, 0.3 (U = Fn sqrt(g L))

@@ -79,7 +79,16 @@ StripTheory::StripTheory(std::vector<Strip> strips, const SectionModel& model, E
       throw Error(fmt::format("strip {} at x = {:.4g} m ({} method): {}", i + 1, strips_[i].x, model_.name(), e.what()));
     }
   }
-  if (options_.transom_terms && strips_.front().section.area > options_.transom_area_fraction * max_area) transom_ = 0;
+  // A wetted transom: the sectional area at the aft end x_A, extrapolated
+  // linearly from the two aftmost strips (a pointed or cruiser stern runs to
+  // zero there, a transom or a barge's end does not).
+  double aft_area = strips_.front().section.area;
+  if (strips_.size() > 1) {
+    const Strip& s0 = strips_[0];
+    const Strip& s1 = strips_[1];
+    aft_area -= (s1.section.area - s0.section.area) / (s1.x - s0.x) * (s0.x - x_aft_);
+  }
+  if (options_.transom_terms && aft_area > options_.transom_area_fraction * max_area) transom_ = 0;
 }
 
 double StripTheory::solve_frequency(double encounter_frequency) const {

@@ -33,8 +33,9 @@ struct StripTheoryOptions {
   // theory has nothing to say anyway. 0.2 sqrt(g/L) is a period of 5 natural
   // pitch periods of a typical ship; the results there are flagged.
   double min_encounter_frequency = 0.2;
-  // STF's transom (end) terms where the aftmost strip has a wetted section of
-  // more than `transom_area_fraction` of the largest sectional area.
+  // STF's transom (end) terms where the wetted section at the aft end of the
+  // immersed length (extrapolated from the two aftmost strips) is more than
+  // `transom_area_fraction` of the largest sectional area.
   bool transom_terms = true;
   double transom_area_fraction = 0.01;
   // Surge, which strip theory does not give: added mass as a fraction of the

@@ -1,0 +1,87 @@
+// Strip theory with forward speed (STF 1970) on a Wigley hull: what must hold
+// whatever the section method.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/geometry/parametric.hpp"
+#include "seastrip/geometry/slicer.hpp"
+#include "seastrip/motion/motions.hpp"
+#include "seastrip/strip/strip_theory.hpp"
+
+namespace seastrip {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+struct Wigley {
+  Environment env;
+  FloatingHull hull;
+  Hydrostatics hydro;
+  std::vector<Strip> strips;
+  Wigley() {
+    env.rho = 1000.0;
+    WigleyParameters p;
+    p.form = WigleyForm::journee_1;
+    LoadingCondition lc;
+    lc.draft = p.draft;
+    lc.kg = 0.11;
+    lc.gyration = {0.12, 0.75, 0.75};
+    hull = place_in_body_frame(wigley_hull(p), lc);
+    hydro = evaluate_hydrostatics(integrate_wetted_mesh(hull.mesh), lc, hull.z_keel, env);
+    strips = MeshSlicer(hull.mesh).strips({20, StripSpacing::uniform});
+  }
+};
+
+class ForwardSpeed : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ForwardSpeed, BeamSeasSeeNoEncounterShift) {
+  // In beam seas omega_e = omega: sway, heave and roll forces are those at zero
+  // speed (the Wigley hull has no transom), pitch and yaw gain only STF's
+  // -U/(i omega) int h3 and +U/(i omega) int h2 (eqs. 40-41).
+  const Wigley w;
+  const auto model = make_section_model(GetParam());
+  const StripTheory st(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass);
+  ASSERT_FALSE(st.has_transom());
+  const double omega = 5.0, U = 1.085;
+  const WaveExcitation f0 = st.excitation(omega, pi / 2, 0.0), fu = st.excitation(omega, pi / 2, U);
+  const double scale = f0.total().cwiseAbs().maxCoeff();
+  for (int j : {1, 2, 3}) EXPECT_NEAR(std::abs(fu.total()(j) - f0.total()(j)), 0.0, 1e-9 * scale) << "dof " << j;
+  EXPECT_GT(std::abs(fu.total()(4) - f0.total()(4)), 0.0);
+}
+
+TEST_P(ForwardSpeed, RadiationReducesToZeroSpeed) {
+  const Wigley w;
+  const auto model = make_section_model(GetParam());
+  const StripTheory st(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass);
+  const RadiationMatrices r0 = st.radiation(6.0, 0.0), r = st.radiation(6.0, 1e-9);
+  EXPECT_NEAR((r.added_mass - r0.added_mass).cwiseAbs().maxCoeff(), 0.0, 1e-6 * r0.added_mass.cwiseAbs().maxCoeff());
+  EXPECT_NEAR((r.damping - r0.damping).cwiseAbs().maxCoeff(), 0.0, 1e-6 * r0.damping.cwiseAbs().maxCoeff());
+}
+
+TEST_P(ForwardSpeed, HeadAndFollowingSeasGiveFiniteMotions) {
+  // Following seas at a speed where the waves overtake the ship (omega_e < 0)
+  // and where it rides with them (omega_e ~ 0, solved at the minimum frequency).
+  const Wigley w;
+  const auto model = make_section_model(GetParam());
+  const StripTheory st(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass);
+  const Matrix6d mass = rigid_body_mass_matrix(w.hydro.mass, {0.12, 0.75, 0.75});
+  const double U = 1.628;
+  for (double heading : {pi, 0.0})
+    for (double omega : {2.0, 6.0, 12.0}) {
+      const double k = omega * omega / w.env.g;
+      const double we = omega - k * U * std::cos(heading);
+      const Vector6cd x = solve_motions(we, mass, st.radiation(we, U), Matrix6d::Zero(), w.hydro.stiffness,
+                                        st.excitation(omega, heading, U).total());
+      EXPECT_TRUE(x.allFinite()) << "heading " << heading << " omega " << omega;
+      EXPECT_LT(std::abs(x(2)), 10.0);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, ForwardSpeed, ::testing::Values("halfcircle", "lewis", "closefit"));
+
+}  // namespace
+}  // namespace seastrip
