@@ -157,6 +157,7 @@ void add_section_command(CLI::App& app) {
       omega = parse_list(opt->omega, 0, "--omega");
     }
     const auto model = make_section_model(opt->method);
+    const LewisSectionModel lewis;  // for --lewis with --method lewis: the form itself, not a refit of its contour
     const double heading = opt->heading_deg * pi / 180.0;
     std::vector<SectionCoefficients> c;
     std::vector<SectionWaveForce> f;
@@ -164,7 +165,7 @@ void add_section_command(CLI::App& app) {
     for (double w : omega) {
       std::unique_ptr<SectionSolution> s;
       if (form && opt->method == "lewis")
-        s = static_cast<const LewisSectionModel&>(*model).solve(*form, w, env);
+        s = lewis.solve(*form, w, env);
       else
         s = model->solve(section, w, env);
       c.push_back(s->coefficients());
