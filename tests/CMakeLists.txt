@@ -1,4 +1,7 @@
 include(GoogleTest)
+# This folder, for the function below: inside a function CMAKE_CURRENT_SOURCE_DIR
+# is the caller's (tests/<module>), not this one.
+set(SEASTRIP_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # seastrip_test(<name> SOURCES ... [LINK ...] [VALIDATION])
 # VALIDATION tests are checks against published numbers: they carry the ctest
@@ -8,8 +11,9 @@ function(seastrip_test name)
   cmake_parse_arguments(T "VALIDATION" "" "SOURCES;LINK" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LINK} GTest::gtest GTest::gtest_main seastrip_warnings)
+  target_include_directories(${name} PRIVATE ${SEASTRIP_TESTS_DIR}/support)
   target_compile_definitions(${name} PRIVATE
-    SEASTRIP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SEASTRIP_TEST_DATA="${SEASTRIP_TESTS_DIR}/data"
     SEASTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(T_VALIDATION)
     set(label validation)

@@ -1,6 +1,8 @@
 // The barge closed form against independent numbers (label `validation`).
 #include <gtest/gtest.h>
 
+#include "reference_table.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -15,23 +17,11 @@ namespace seastrip {
 namespace {
 
 // Rows of a reference CSV: '#' source line and the header skipped.
+// Rows of a reference CSV as numbers.
 std::vector<std::vector<double>> read_csv(const std::string& name) {
-  std::ifstream in(std::string(SEASTRIP_SOURCE_DIR) + "/tests/data/" + name);
-  EXPECT_TRUE(in.good()) << name;
+  const test::Table t = test::read_table(name);
   std::vector<std::vector<double>> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::vector<double> row;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
+  for (std::size_t i = 0; i < t.rows.size(); ++i) rows.push_back(t.numbers(i));
   return rows;
 }
 

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "reference_table.hpp"
+
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -20,27 +22,8 @@ namespace {
 
 using namespace closefit_test;
 
-// Rows of a reference CSV (first line '#' source, second line header).
-std::vector<std::vector<std::string>> read_csv(const std::string& name) {
-  std::ifstream in(std::string(SEASTRIP_SOURCE_DIR) + "/tests/data/" + name);
-  EXPECT_TRUE(in.good()) << name;
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
+// Rows of a reference CSV as text cells.
+std::vector<std::vector<std::string>> read_csv(const std::string& name) { return test::read_table(name).rows; }
 
 TEST(CloseFitValidation, SemicircleHeaveAgainstUrsellMultipoles) {
   // 1%: the requirement; 64 panels on the half reach < 0.5% everywhere

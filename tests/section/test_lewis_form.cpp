@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "test_lewis_support.hpp"
+#include "reference_table.hpp"
 #include "seastrip/core/error.hpp"
 #include "seastrip/section/lewis.hpp"
 

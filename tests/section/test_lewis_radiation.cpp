@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "seastrip/section/lewis.hpp"
-#include "test_lewis_support.hpp"
+#include "reference_table.hpp"
 
 namespace seastrip {
 namespace {

@@ -1,6 +1,7 @@
 #pragma once
 // Reading the reference CSVs of tests/data (first line '#' = source, kept as
-// the files came from /work/shared/reference; second line = column names).
+// the files came from shared/reference; second line = column names). Shared by
+// the validation tests of every module.
 
 #include <fstream>
 #include <map>
@@ -21,6 +22,12 @@ struct Table {
     throw std::runtime_error("no column " + name);
   }
   double number(std::size_t row, const std::string& name) const { return std::stod(rows[row][column(name)]); }
+  // Every cell of a row as a number (for tables that are all numbers).
+  std::vector<double> numbers(std::size_t row) const {
+    std::vector<double> v;
+    for (const auto& cell : rows[row]) v.push_back(std::stod(cell));
+    return v;
+  }
 };
 
 inline std::vector<std::string> split(const std::string& line) {
