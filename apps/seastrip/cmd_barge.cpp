@@ -26,6 +26,7 @@
 #include "seastrip/motion/seakeeping.hpp"
 #include "seastrip/section/half_circle.hpp"
 #include "seastrip/section/lewis.hpp"
+#include "seastrip/wave/dispersion.hpp"
 
 namespace seastrip::cli {
 namespace {
@@ -48,6 +49,7 @@ struct BargeCommandOptions {
   double speed = 0.0;
   double damping_ratio = kNan;  // both, if given
   double heave_damping_ratio = 0.10;
+  bool heave_radiated_damping = false;
   double roll_damping_ratio = 0.05;
   CaOption ca = CaOption::seed;
   double roll_added_coefficient = kNan;
@@ -237,12 +239,19 @@ Evaluation evaluate(const BargeCommandOptions& o) {
     w.amplitude = 0.5 * height;
     w.omega = 2.0 * std::numbers::pi / o.wave_period;
     w.speed = o.speed;
-    const DampingSpec heave_d = DampingSpec::ratio(std::isnan(o.damping_ratio) ? o.heave_damping_ratio : o.damping_ratio);
-    const DampingSpec roll_d = DampingSpec::ratio(std::isnan(o.damping_ratio) ? o.roll_damping_ratio : o.damping_ratio);
     // Without --heading each motion gets the seed's wave: heave with waves along
     // the length (seed §3.5.5, here head seas), roll in beam seas (seed §3.6.5).
     const double heave_heading = std::isnan(o.heading_deg) ? 180.0 : o.heading_deg;
     const double roll_heading = std::isnan(o.heading_deg) ? 90.0 : o.heading_deg;
+    DampingSpec heave_d = DampingSpec::ratio(std::isnan(o.damping_ratio) ? o.heave_damping_ratio : o.damping_ratio);
+    if (o.heave_radiated_damping) {
+      // Seed eq. 3.39 with the radiated-wave ratio of Ursell's heaving
+      // semicircle of diameter B at the encounter frequency (the seed leaves the
+      // ratio to a forced-oscillation test; the half circle is its added-mass model).
+      const double we = std::abs(encounter_frequency(w.omega, o.speed, heave_heading * kDeg, env));
+      heave_d = DampingSpec::radiated_wave(solve_ursell_tasai(semicircle_form(0.5 * o.breadth), we, env).heave_wave_ratio);
+    }
+    const DampingSpec roll_d = DampingSpec::ratio(std::isnan(o.damping_ratio) ? o.roll_damping_ratio : o.damping_ratio);
     w.heading = heave_heading * kDeg;
     const BargeResponse rh = barge.respond(w, heave_d, roll_d);
     BargeResponse rr = rh;
@@ -600,7 +609,11 @@ void add_barge_command(CLI::App& app) {
                   "Wave direction of travel [deg], 180 = head seas (default: heave 180, roll 90)");
   cmd->add_option("--speed", opt->speed, "Forward speed U [m/s]")->default_str("0");
   cmd->add_option("--damping-ratio", opt->damping_ratio, "Damping ratio for both heave and roll");
-  cmd->add_option("--heave-damping-ratio", opt->heave_damping_ratio, "Heave damping ratio")->default_str("0.10");
+  auto* heave_ratio =
+      cmd->add_option("--heave-damping-ratio", opt->heave_damping_ratio, "Heave damping ratio")->default_str("0.10");
+  cmd->add_flag("--heave-radiated-damping", opt->heave_radiated_damping,
+                "Heave damping from the radiated waves of the half circle (seed eq. 3.39) instead of a ratio")
+      ->excludes(heave_ratio);
   cmd->add_option("--roll-damping-ratio", opt->roll_damping_ratio, "Roll damping ratio")->default_str("0.05");
   const std::map<std::string, CaOption> ca{{"seed", CaOption::seed}, {"image", CaOption::image}, {"none", CaOption::none}};
   cmd->add_option("--ca", opt->ca,
