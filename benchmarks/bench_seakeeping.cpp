@@ -43,11 +43,21 @@ const Case& wigley() {
 void BM_FullRun(benchmark::State& state, const char* method) {
   const auto model = make_section_model(method);
   for (auto _ : state) benchmark::DoNotOptimize(run_seakeeping(wigley().input, *model));
-  state.counters["section_solves"] = 40.0 * (100 + 3 * 10);  // ~10 extra per natural-mode iteration
 }
 BENCHMARK_CAPTURE(BM_FullRun, halfcircle, "halfcircle")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FullRun, lewis, "lewis")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FullRun, closefit, "closefit")->Unit(benchmark::kMillisecond);
+
+// The case: two speeds (0 and Fn = 0.3). With speed every heading has
+// its own encounter frequencies, each solved exactly (no interpolation), so
+// the section solves grow with the number of distinct omega_e.
+void BM_FullRunTwoSpeeds(benchmark::State& state) {
+  const auto model = make_section_model("closefit");
+  SeakeepingInput in = wigley().input;
+  in.speeds = {0.0, 1.628};
+  for (auto _ : state) benchmark::DoNotOptimize(run_seakeeping(in, *model));
+}
+BENCHMARK(BM_FullRunTwoSpeeds)->Unit(benchmark::kMillisecond);
 
 // The parts, close-fit: sections alone (a fresh StripTheory solves them), and
 // integration plus solves with the sections cached.

@@ -36,12 +36,13 @@ Vector6cd solve_motions(double encounter_frequency, const Matrix6d& mass, const 
 }
 
 NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffness,
-                         const std::function<RadiationMatrices(double)>& radiation_at, double extra_damping) {
+                         const std::function<RadiationMatrices(double)>& radiation_at, double extra_damping,
+                         double initial_frequency) {
   NaturalMode mode;
   mode.dof = dof;
   const double c = stiffness(dof, dof), m = mass(dof, dof);
   if (!(c > 0.0) || !(m > 0.0)) return mode;
-  double w = std::sqrt(c / m);
+  double w = initial_frequency > 0.0 ? initial_frequency : std::sqrt(c / m);
   RadiationMatrices r;
   for (mode.iterations = 1; mode.iterations <= 50; ++mode.iterations) {
     r = radiation_at(w);

@@ -43,8 +43,10 @@ struct NaturalMode {
   bool converged = false;
 };
 
+// `initial_frequency` starts the iteration (0: sqrt(C_jj / M_jj), no added mass).
 NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffness,
-                         const std::function<RadiationMatrices(double)>& radiation_at, double extra_damping = 0.0);
+                         const std::function<RadiationMatrices(double)>& radiation_at, double extra_damping = 0.0,
+                         double initial_frequency = 0.0);
 
 // Linear roll damping as a fraction of critical at the roll natural frequency:
 // B44_extra = fraction * 2 sqrt((I44 + A44) C44).

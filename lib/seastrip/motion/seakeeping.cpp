@@ -1,5 +1,6 @@
 #include "seastrip/motion/seakeeping.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -20,13 +21,34 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const SectionModel& m
   if (in.gyration.roll <= 0.0 || in.gyration.pitch <= 0.0 || in.gyration.yaw <= 0.0)
     out.warnings.push_back("a radius of gyration is missing or zero: that rotation has no inertia of its own");
 
-  auto at_zero_speed = [&](double w) { return strips.radiation(w, 0.0); };
-  out.heave = natural_mode(2, out.mass, out.stiffness, at_zero_speed);
-  out.pitch = natural_mode(4, out.mass, out.stiffness, at_zero_speed);
-  out.roll = natural_mode(3, out.mass, out.stiffness, at_zero_speed);
+  // Natural modes at zero speed. The fixed-point iteration first runs on the
+  // zero-speed coefficients of the frequency grid, interpolated linearly
+  // (sections already solved, nothing new), then is polished with exact
+  // coefficients from there, which takes two or three new section solves
+  // instead of ten or twenty.
+  std::vector<RadiationMatrices> grid(in.omega.size());
+  for (std::size_t w = 0; w < in.omega.size(); ++w) grid[w] = strips.radiation(in.omega[w], 0.0);
+  auto exact = [&](double w) { return strips.radiation(w, 0.0); };
+  auto interpolated = [&](double w) {
+    if (in.omega.size() < 2 || w <= in.omega.front() || w >= in.omega.back()) return exact(w);
+    const std::size_t j = static_cast<std::size_t>(std::upper_bound(in.omega.begin(), in.omega.end(), w) - in.omega.begin());
+    const double t = (w - in.omega[j - 1]) / (in.omega[j] - in.omega[j - 1]);
+    RadiationMatrices r;
+    r.encounter_frequency = r.solved_frequency = w;
+    r.added_mass = (1.0 - t) * grid[j - 1].added_mass + t * grid[j].added_mass;
+    r.damping = (1.0 - t) * grid[j - 1].damping + t * grid[j].damping;
+    return r;
+  };
+  auto mode = [&](int dof) {
+    const NaturalMode first = natural_mode(dof, out.mass, out.stiffness, interpolated);
+    return natural_mode(dof, out.mass, out.stiffness, exact, 0.0, first.frequency);
+  };
+  out.heave = mode(2);
+  out.pitch = mode(4);
+  out.roll = mode(3);
   if (in.roll_damping_fraction > 0.0 && out.roll.frequency > 0.0) {
     out.extra_damping(3, 3) = in.roll_damping_fraction * critical_roll_damping(out.roll, out.mass, out.stiffness);
-    out.roll = natural_mode(3, out.mass, out.stiffness, at_zero_speed, out.extra_damping(3, 3));
+    out.roll.damping_ratio += in.roll_damping_fraction;  // B_extra / (2 sqrt((I44 + A44) C44)) at the same frequency
   }
 
   const std::size_t ns = in.speeds.size(), nb = in.headings.size(), nw = in.omega.size();
@@ -39,7 +61,7 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const SectionModel& m
   bool slow_encounter = false;
   for (std::size_t s = 0; s < ns; ++s) {
     const double U = in.speeds[s];
-    for (std::size_t w = 0; w < nw; ++w) out.radiation[s][w] = strips.radiation(in.omega[w], U);
+    for (std::size_t w = 0; w < nw; ++w) out.radiation[s][w] = U == 0.0 ? grid[w] : strips.radiation(in.omega[w], U);
     for (std::size_t b = 0; b < nb; ++b)
       for (std::size_t w = 0; w < nw; ++w) {
         const double omega = in.omega[w];
