@@ -1,1 +1,2 @@
 seastrip_test(test_wave SOURCES test_dispersion.cpp LINK seastrip_wave)
+seastrip_test(test_spectrum SOURCES test_spectrum.cpp LINK seastrip_wave)
