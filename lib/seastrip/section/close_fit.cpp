@@ -145,6 +145,16 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
     const double u = mid_[static_cast<std::size_t>(N + k)].x() / half_breadth;
     lid_weight_.push_back(1.0 - u * u);
   }
+  log_minus_w_.reserve(static_cast<std::size_t>(2 * P) * ends_.size());
+  for (Index f = 0; f < P; ++f) {
+    for (int m = 0; m < 2; ++m) {
+      const Point2 p = m == 0 ? mid_[static_cast<std::size_t>(f)] : mirror(mid_[static_cast<std::size_t>(f)]);
+      for (const Point2& q : ends_) {
+        const cd w(p.y() + q.y(), p.x() - q.x() + 0.0);
+        log_minus_w_.push_back(std::log(-w));
+      }
+    }
+  }
   mode_normal_.resize(N, 3);
   for (Index i = 0; i < N; ++i) {
     const Point2& n = normal_[static_cast<std::size_t>(i)];
@@ -288,6 +298,7 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
   if (!env.deep_water()) throw Error("close-fit: finite water depth is not yet supported (deep-water Green function)");
   const CloseFitSection& sec = *panels;
   const double K = omega * omega / env.g;
+  const double log_K = std::log(K);
   const Index N = sec.n_body_, P = sec.n_body_ + sec.n_lid_;
 
   // Influence matrices. Rows: the N body midpoints (normal velocity), then the lid
@@ -311,9 +322,10 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
       const Point2 pm = m == 0 ? p : mirror(p);
       const double sign = m == 0 ? 1.0 : -1.0;
       const cd field_factor = std::exp(K * cd(pm.y(), pm.x()));
+      const cd* log_minus_w = sec.log_minus_w_.data() + static_cast<std::size_t>(2 * f + m) * ends.size();
       for (std::size_t e = 0; e < ends.size(); ++e) {
         const Point2& q = sec.ends_[e];
-        ends[e] = wave_endpoint(K * cd(pm.y() + q.y(), pm.x() - q.x()), field_factor * end_factor[e]);
+        ends[e] = wave_endpoint(K * cd(pm.y() + q.y(), pm.x() - q.x()), field_factor * end_factor[e], log_K + log_minus_w[e]);
       }
       for (Index j = 0; j < P; ++j) {
         const auto& pe = sec.panel_end_[static_cast<std::size_t>(j)];

@@ -85,6 +85,10 @@ class CloseFitSection {
   // Rankine part (ln r - ln r') with the mirror panels: [0] symmetric, [1] antisymmetric.
   std::array<Eigen::MatrixXd, 2> rankine_normal_;     // body rows x all panels (d/dn at midpoints)
   std::array<Eigen::MatrixXd, 2> rankine_potential_;  // body rows x all panels
+  // ln(-w), w = (z + zeta) + i (y - eta), per field point f (body then lid
+  // midpoints), its mirror m and panel end e, at [(2 f + m) * ends + e]: the wave
+  // term's ln(-K w) = ln K + ln(-w) without a complex logarithm per frequency.
+  std::vector<std::complex<double>> log_minus_w_;
   std::vector<double> lid_weight_;  // w(y) = 1 - (y / y_wl)^2 at the lid midpoints
 };
 

@@ -172,4 +172,15 @@ ExponentialIntegralParts exponential_integral_parts(cd z, cd exp_z) {
   return p;
 }
 
+cd continued_scaled_exponential_integral_e1(cd z, cd exp_z, cd log_minus_z) {
+  const double sgn = std::signbit(z.imag() + 0.0) ? -1.0 : 1.0;
+  if (std::norm(z) > asymptotic_radius * asymptotic_radius) {
+    // The asymptotic sum lacks exactly the Stokes term that H adds near the cut.
+    const cd sum = scaled_e1_asymptotic(z);
+    return use_series(z) ? sum : sum + sgn * cd(0.0, std::numbers::pi) * exp_z;
+  }
+  if (use_series(z)) return -exp_z * (euler_gamma + log_minus_z + e1_series_sum(z));
+  return scaled_e1_continued_fraction(z) + sgn * cd(0.0, std::numbers::pi) * exp_z;
+}
+
 }  // namespace seastrip

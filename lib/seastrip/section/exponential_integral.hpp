@@ -35,4 +35,15 @@ ExponentialIntegralParts exponential_integral_parts(std::complex<double> z);
 // product of per-point factors, without a complex exp per pair).
 ExponentialIntegralParts exponential_integral_parts(std::complex<double> z, std::complex<double> exp_z);
 
+// H(z) = e^z E1(z) + i pi sgn(Im z) e^z for Re z <= 0, z != 0: the continuation of
+// e^z E1(z) across the cut, regular on the left half plane but for a logarithm at
+// z = 0 (green_function.hpp). In the series region it is
+//   H(z) = -e^z (gamma + ln(-z) + sum_{n>=1} (-z)^n / (n n!))
+// (ln z - i pi sgn(Im z) = ln(-z) there), so given e^z and ln(-z) -- the close-fit
+// solver has ln(-z) = ln K + ln(-w) with ln(-w) of the frequency-independent
+// geometry -- it needs neither a logarithm nor an exponential of its own. The sign
+// of a zero Im z is taken as +.
+std::complex<double> continued_scaled_exponential_integral_e1(std::complex<double> z, std::complex<double> exp_z,
+                                                              std::complex<double> log_minus_z);
+
 }  // namespace seastrip

@@ -91,6 +91,12 @@ WaveEndpoint wave_endpoint(cd v, cd exp_v) {
   return {e.scaled + e.log_z + branch * (e.exp_z - 1.0), e.scaled + branch * e.exp_z, e.exp_z};
 }
 
+WaveEndpoint wave_endpoint(cd v, cd exp_v, cd log_minus_v) {
+  if (v == cd(0.0, 0.0)) return wave_endpoint(v, exp_v);
+  const cd h = continued_scaled_exponential_integral_e1(v, exp_v, log_minus_v);
+  return {h + log_minus_v, h, exp_v};
+}
+
 GreenValue wave_panel_integral(const WaveEndpoint& a, const WaveEndpoint& b, const Point2& tangent,
                                double K) {
   // w(s) = w_a + s c along the panel with c = t_z - i t_y, so ds = dv / (K c);

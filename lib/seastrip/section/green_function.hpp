@@ -94,6 +94,10 @@ WaveEndpoint wave_endpoint(const Point2& field, const Point2& end, double K);
 // The same from v = K w and e^v, for callers that have e^v as the product
 // e^{K (z + i y)} e^{K (zeta - i eta)} of per-point factors.
 WaveEndpoint wave_endpoint(std::complex<double> v, std::complex<double> exp_v);
+// The same with ln(-v) supplied too: Phi = H + ln(-v) (since ln v - i pi sgn(Im v)
+// = ln(-v) on Re v <= 0), and the solver has ln(-v) = ln K + ln(-w) from the
+// frequency-independent geometry, without a complex logarithm per pair.
+WaveEndpoint wave_endpoint(std::complex<double> v, std::complex<double> exp_v, std::complex<double> log_minus_v);
 
 // The wave part of a panel integral, int_a^b (G - ln r + ln r') ds, and its
 // gradient, from the two panel ends (unit tangent t = (b - a)/|b - a|).
