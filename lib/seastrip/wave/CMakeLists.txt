@@ -1,1 +1,1 @@
-seastrip_module(wave SOURCES dispersion.cpp spectrum.cpp DEPENDS seastrip_core)
+seastrip_module(wave SOURCES dispersion.cpp spectrum.cpp statistics.cpp DEPENDS seastrip_core)

@@ -183,7 +183,9 @@ DirectionalWeights direction_weights(const CosineSpreading& spreading, const Eig
   // its periodic image) leaves monotone pieces that the adaptive quadrature resolves
   // even for large s, where D is a spike of width ~ 2/sqrt(s).
   const double normal = spreading.normalisation();
-  auto density = [&](double theta) { return normal * spreading_shape(spreading.s, theta - spreading.mean_direction); };
+  auto density = [&](double theta) {
+    return normal * spreading_shape(spreading.s, theta - spreading.mean_direction);
+  };
   auto bin_integral = [&](double a, double b) {
     // Image of theta_m nearest the bin's middle.
     const double m = 0.5 * (a + b);
