@@ -7,6 +7,7 @@
 #include <string>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/section/exponential_integral.hpp"
 #include "seastrip/section/green_function.hpp"
 
 namespace seastrip {
@@ -310,6 +311,7 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
   // e^v = e^{K (z + i y)} e^{K (zeta - i eta)}: one complex exponential per point
   // instead of one per pair (both factors have modulus <= 1).
   std::vector<cd> end_factor(sec.ends_.size());
+  std::vector<cd> v(ends.size()), exp_v(ends.size()), log_minus_v(ends.size()), h(ends.size());
   for (std::size_t e = 0; e < ends.size(); ++e) {
     end_factor[e] = std::exp(K * cd(sec.ends_[e].y(), -sec.ends_[e].x()));
   }
@@ -325,7 +327,15 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
       const cd* log_minus_w = sec.log_minus_w_.data() + static_cast<std::size_t>(2 * f + m) * ends.size();
       for (std::size_t e = 0; e < ends.size(); ++e) {
         const Point2& q = sec.ends_[e];
-        ends[e] = wave_endpoint(K * cd(pm.y() + q.y(), pm.x() - q.x()), field_factor * end_factor[e], log_K + log_minus_w[e]);
+        v[e] = K * cd(pm.y() + q.y(), pm.x() - q.x()) + 0.0;  // -0 -> +0, see green_function.cpp
+        exp_v[e] = field_factor * end_factor[e];
+        log_minus_v[e] = log_K + log_minus_w[e];
+      }
+      continued_scaled_exponential_integral_e1(v, exp_v, log_minus_v, h);
+      for (std::size_t e = 0; e < ends.size(); ++e) {
+        // Phi = H + ln(-v) (green_function.hpp); v = 0 (a field point on a panel
+        // end of the waterplane) never occurs for midpoints, but is taken care of.
+        ends[e] = v[e] == cd(0.0, 0.0) ? wave_endpoint(v[e], exp_v[e]) : WaveEndpoint{h[e] + log_minus_v[e], h[e], exp_v[e]};
       }
       for (Index j = 0; j < P; ++j) {
         const auto& pe = sec.panel_end_[static_cast<std::size_t>(j)];

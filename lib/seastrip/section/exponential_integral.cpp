@@ -61,6 +61,39 @@ cd e1_series_sum(cd z) {
   return {sr, si};
 }
 
+// e1_series_sum for up to `lanes` points side by side. The recurrence t_n =
+// t_{n-1} (-z) / n is a chain of dependent multiplications, so one series is bound
+// by their latency; independent lanes fill the pipeline (and vectorise). The loop
+// runs until every lane has converged by the single-point criterion.
+constexpr std::size_t lanes = 4;
+void e1_series_sums(const cd* z, cd* sum, std::size_t count) {
+  double xr[lanes], xi[lanes], tr[lanes], ti[lanes], sr[lanes], si[lanes];
+  for (std::size_t l = 0; l < lanes; ++l) {
+    // Idle lanes get z = 0: their terms vanish and they count as converged.
+    xr[l] = l < count ? -z[l].real() : 0.0;
+    xi[l] = l < count ? -z[l].imag() : 0.0;
+    tr[l] = 1.0, ti[l] = 0.0, sr[l] = 0.0, si[l] = 0.0;
+  }
+  constexpr double tol2 = 0.0625 * eps * eps;
+  for (std::size_t n = 1; n + 1 <= max_series_terms; n += 2) {
+    const double a = inverse_integers[n], b = inverse_integers[n + 1];
+    int open = 0;
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const double ur = (tr[l] * xr[l] - ti[l] * xi[l]) * a, ui = (tr[l] * xi[l] + ti[l] * xr[l]) * a;
+      sr[l] += ur * a;
+      si[l] += ui * a;
+      tr[l] = (ur * xr[l] - ui * xi[l]) * b;
+      ti[l] = (ur * xi[l] + ui * xr[l]) * b;
+      const double cr = tr[l] * b, ci = ti[l] * b;
+      sr[l] += cr;
+      si[l] += ci;
+      open += cr * cr + ci * ci > tol2 * (sr[l] * sr[l] + si[l] * si[l]) ? 1 : 0;
+    }
+    if (open == 0) break;
+  }
+  for (std::size_t l = 0; l < count; ++l) sum[l] = {sr[l], si[l]};
+}
+
 cd e1_series(cd z) { return -euler_gamma - fast_log(z) - e1_series_sum(z); }
 
 // Continued fraction (A&S 5.1.22, even contraction) for e^z E1(z):
@@ -181,6 +214,33 @@ cd continued_scaled_exponential_integral_e1(cd z, cd exp_z, cd log_minus_z) {
   }
   if (use_series(z)) return -exp_z * (euler_gamma + log_minus_z + e1_series_sum(z));
   return scaled_e1_continued_fraction(z) + sgn * cd(0.0, std::numbers::pi) * exp_z;
+}
+
+void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<const cd> exp_z,
+                                              std::span<const cd> log_minus_z, std::span<cd> h) {
+  // Series points are gathered in groups of `lanes`; the others (continued
+  // fraction, asymptotic, z = 0) go one by one.
+  std::size_t index[lanes];
+  cd group[lanes], sum[lanes];
+  std::size_t filled = 0;
+  auto flush = [&] {
+    e1_series_sums(group, sum, filled);
+    for (std::size_t l = 0; l < filled; ++l) {
+      const std::size_t i = index[l];
+      h[i] = -exp_z[i] * (euler_gamma + log_minus_z[i] + sum[l]);
+    }
+    filled = 0;
+  };
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    if (use_series(z[i]) && std::norm(z[i]) <= asymptotic_radius * asymptotic_radius) {
+      index[filled] = i;
+      group[filled] = z[i];
+      if (++filled == lanes) flush();
+    } else {
+      h[i] = continued_scaled_exponential_integral_e1(z[i], exp_z[i], log_minus_z[i]);
+    }
+  }
+  if (filled > 0) flush();
 }
 
 }  // namespace seastrip

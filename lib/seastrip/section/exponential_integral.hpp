@@ -8,6 +8,7 @@
 // negative real axis, and inside the hot loop of the close-fit solver.
 
 #include <complex>
+#include <span>
 
 namespace seastrip {
 
@@ -45,5 +46,14 @@ ExponentialIntegralParts exponential_integral_parts(std::complex<double> z, std:
 // of a zero Im z is taken as +.
 std::complex<double> continued_scaled_exponential_integral_e1(std::complex<double> z, std::complex<double> exp_z,
                                                               std::complex<double> log_minus_z);
+
+// The same for many points at once (h[i] for z[i], exp_z[i], log_minus_z[i]; all
+// spans of one length): the power series of neighbouring points run interleaved,
+// which hides the latency of its serial recurrence. Equal to the point function
+// up to the rounding of a few extra terms below its tolerance.
+void continued_scaled_exponential_integral_e1(std::span<const std::complex<double>> z,
+                                              std::span<const std::complex<double>> exp_z,
+                                              std::span<const std::complex<double>> log_minus_z,
+                                              std::span<std::complex<double>> h);
 
 }  // namespace seastrip
