@@ -195,7 +195,8 @@ TEST(Spreading, WeightsSumToOneAndApproachTheMidpointRule) {
   EXPECT_NEAR(w.captured, 1.0, 1e-10);
   const double dtheta = kPi / 12.0;
   for (Eigen::Index j = 0; j < headings.size(); ++j) {
-    // D'' <= C s^2/... ~ 0.5; dtheta^3/24 D'' ~ 4e-4.
+    // Midpoint error dtheta^3/24 |D''|: D = 4/(3 pi) cos^4(phi/2) has |D''| <= 4/(3 pi)
+    // = 0.42 (at the peak), so <= 3.1e-4; 1e-3 is that with margin.
     EXPECT_NEAR(w.weights[j], d(headings[j]) * dtheta, 1e-3) << j;
   }
   // Half the circle (head to following seas on one side): weights sum to 1 after
