@@ -15,6 +15,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -125,6 +126,41 @@ TEST(ExponentialIntegral, ScaledFormAndSymmetry) {
   const cd u = 1.0 / z;
   const cd asym = u * (1.0 - u + 2.0 * u * u - 6.0 * u * u * u + 24.0 * u * u * u * u);
   EXPECT_LT(relative_error(seastrip::scaled_exponential_integral_e1(z), asym), 2e-11);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ExponentialIntegral, BatchContinuedScaledE1MatchesQuadrature) {
+  // H(z) = e^z E1(z) + i pi sgn(Im z) e^z on the left half plane, in one batch call
+  // (the close-fit solver's path: series by the Goertzel recurrence, four lanes of
+  // unequal |z| at a time), against the quadrature E1. Same 1e-13 as above: the
+  // batch is designed for the same ~2e-14 relative to |H|.
+  std::vector<cd> z;
+  for (double r : {1e-3, 0.1, 0.7, 1.5, 2.3, 3.0, 4.4, 4.6, 7.0, 12.0, 25.0, 49.9, 50.1, 80.0}) {
+    for (int k = 0; k <= 24; ++k) {
+      double arg = 0.5 * pi + 0.5 * pi * k / 12.0;  // pi/2 .. 3 pi/2, i.e. Re z <= 0
+      if (k == 12) arg = pi - 1e-6;  // just above the cut ...
+      if (k == 13) arg = pi + 1e-6;  // ... and just below
+      z.push_back(std::polar(r, arg));
+    }
+  }
+  std::vector<cd> exp_z, log_minus_z, h(z.size());
+  for (const cd& x : z) exp_z.push_back(std::exp(x)), log_minus_z.push_back(std::log(-x));
+  seastrip::continued_scaled_exponential_integral_e1(z, exp_z, log_minus_z, h);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    const double sgn = std::signbit(z[i].imag()) ? -1.0 : 1.0;
+    const cd reference = exp_z[i] * e1_by_quadrature(z[i]) + sgn * cd(0.0, pi) * exp_z[i];
+    const double err = relative_error(h[i], reference);
+    worst = std::max(worst, err);
+    EXPECT_LT(err, 1e-13) << "batch, z = " << z[i];
+    // The point function agrees with the batch.
+    EXPECT_LT(relative_error(seastrip::continued_scaled_exponential_integral_e1(z[i], exp_z[i], log_minus_z[i]), reference), 1e-13)
+        << "point, z = " << z[i];
+  }
+  std::printf("batch H: worst relative error %.2e\n", worst);
 }
 
 }  // namespace

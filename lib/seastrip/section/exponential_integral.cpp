@@ -1,5 +1,6 @@
 #include "seastrip/section/exponential_integral.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -61,37 +62,75 @@ cd e1_series_sum(cd z) {
   return {sr, si};
 }
 
-// e1_series_sum for up to `lanes` points side by side. The recurrence t_n =
-// t_{n-1} (-z) / n is a chain of dependent multiplications, so one series is bound
-// by their latency; independent lanes fill the pipeline (and vectorise). The loop
-// runs until every lane has converged by the single-point criterion.
+// e1_series_sum for up to `lanes` points side by side, by the Goertzel (Knuth)
+// recurrence: the series is a polynomial with real coefficients
+// c_n = (-1)^n / (n n!), and such a polynomial at complex z reduces modulo
+// (x - z)(x - conj z) = x^2 - 2 Re z x + |z|^2 to real arithmetic,
+//   b_k = c_k + 2 Re z b_{k+1} - |z|^2 b_{k+2},  p(z) = b_1 z - |z|^2 b_2,
+// four real operations a term instead of the dozen of the term-by-term sum. Its
+// rounding, checked against 40-digit values (mpmath) over the series region with
+// |z| <= 12, stays below 1e-14 relative to gamma + ln(-z) + the sum. The
+// degree comes a priori from |z| (series_degree); the lanes are independent, which
+// hides the latency of the recurrence and lets it vectorise.
 constexpr std::size_t lanes = 4;
-void e1_series_sums(const cd* z, cd* sum, std::size_t count) {
-  double xr[lanes], xi[lanes], tr[lanes], ti[lanes], sr[lanes], si[lanes];
-  for (std::size_t l = 0; l < lanes; ++l) {
-    // Idle lanes get z = 0: their terms vanish and they count as converged.
-    xr[l] = l < count ? -z[l].real() : 0.0;
-    xi[l] = l < count ? -z[l].imag() : 0.0;
-    tr[l] = 1.0, ti[l] = 0.0, sr[l] = 0.0, si[l] = 0.0;
+// Beyond |z| ~ 12 on the cut the recurrence's rounding grows past that of the
+// term-by-term sum (1.5e-13 at |z| = 50 against 2e-14), so it serves |z| <= 12 only
+// (the whole series region of a close-fit section up to K T ~ 6); the point
+// function takes the rest.
+constexpr double goertzel_radius = 12.0;
+constexpr auto series_coefficients = [] {
+  std::array<double, max_series_terms + 1> c{};
+  double factorial = 1.0;
+  for (int n = 1; n <= max_series_terms; ++n) {
+    factorial *= n;
+    c[static_cast<std::size_t>(n)] = (n % 2 == 0 ? 1.0 : -1.0) / (n * factorial);
   }
-  constexpr double tol2 = 0.0625 * eps * eps;
-  for (std::size_t n = 1; n + 1 <= max_series_terms; n += 2) {
-    const double a = inverse_integers[n], b = inverse_integers[n + 1];
-    int open = 0;
-    for (std::size_t l = 0; l < lanes; ++l) {
-      const double ur = (tr[l] * xr[l] - ti[l] * xi[l]) * a, ui = (tr[l] * xi[l] + ti[l] * xr[l]) * a;
-      sr[l] += ur * a;
-      si[l] += ui * a;
-      tr[l] = (ur * xr[l] - ui * xi[l]) * b;
-      ti[l] = (ur * xi[l] + ui * xr[l]) * b;
-      const double cr = tr[l] * b, ci = ti[l] * b;
-      sr[l] += cr;
-      si[l] += ci;
-      open += cr * cr + ci * ci > tol2 * (sr[l] * sr[l] + si[l] * si[l]) ? 1 : 0;
+  return c;
+}();
+// Degree N for |z| <= (i + 1) / 8: the first N with |z|^N / (N N!) <= 2^-55 min(1, |z|),
+// i.e. the first neglected term below a quarter ulp of the sum (~ -z for small z).
+constexpr double degree_bins_per_unit = 8.0;
+constexpr std::size_t degree_bins = 100;  // |z| <= 12.5, beyond goertzel_radius
+constexpr auto degree_table = [] {
+  std::array<int, degree_bins> table{};
+  for (std::size_t i = 0; i < degree_bins; ++i) {
+    const double a = static_cast<double>(i + 1) / degree_bins_per_unit;
+    const double tol = 0x1p-55 * (a < 1.0 ? a : 1.0);
+    double power_over_factorial = 1.0;  // a^N / N!
+    int N = 1;
+    for (; N < max_series_terms; ++N) {
+      power_over_factorial *= a / N;
+      if (power_over_factorial / N <= tol) break;
     }
-    if (open == 0) break;
+    table[i] = N;
   }
-  for (std::size_t l = 0; l < count; ++l) sum[l] = {sr[l], si[l]};
+  return table;
+}();
+int series_degree(double modulus) {
+  const auto bin = static_cast<std::size_t>(modulus * degree_bins_per_unit);
+  return bin < degree_bins ? degree_table[bin] : max_series_terms;
+}
+
+void e1_series_sums(const cd* z, cd* sum, std::size_t count) {
+  double r[lanes], s[lanes], b1[lanes], b2[lanes];
+  int degree = 1;
+  for (std::size_t l = 0; l < lanes; ++l) {
+    // Idle lanes get z = 0 and a zero sum.
+    const cd zl = l < count ? z[l] : cd(0.0, 0.0);
+    r[l] = 2.0 * zl.real();
+    s[l] = -std::norm(zl);
+    if (l < count) degree = std::max(degree, series_degree(std::sqrt(-s[l])));
+  }
+  for (std::size_t l = 0; l < lanes; ++l) b1[l] = series_coefficients[static_cast<std::size_t>(degree)], b2[l] = 0.0;
+  for (auto k = static_cast<std::size_t>(degree - 1); k >= 1; --k) {
+    const double ck = series_coefficients[k];
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const double b0 = ck + r[l] * b1[l] + s[l] * b2[l];
+      b2[l] = b1[l];
+      b1[l] = b0;
+    }
+  }
+  for (std::size_t l = 0; l < count; ++l) sum[l] = b1[l] * z[l] + s[l] * b2[l];
 }
 
 cd e1_series(cd z) { return -euler_gamma - fast_log(z) - e1_series_sum(z); }
@@ -218,8 +257,8 @@ cd continued_scaled_exponential_integral_e1(cd z, cd exp_z, cd log_minus_z) {
 
 void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<const cd> exp_z,
                                               std::span<const cd> log_minus_z, std::span<cd> h) {
-  // Series points are gathered in groups of `lanes`; the others (continued
-  // fraction, asymptotic, z = 0) go one by one.
+  // Series points with |z| <= goertzel_radius are gathered in groups of `lanes`;
+  // the others (longer series, continued fraction, asymptotic, z = 0) go one by one.
   std::size_t index[lanes];
   cd group[lanes], sum[lanes];
   std::size_t filled = 0;
@@ -232,7 +271,7 @@ void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<c
     filled = 0;
   };
   for (std::size_t i = 0; i < z.size(); ++i) {
-    if (use_series(z[i]) && std::norm(z[i]) <= asymptotic_radius * asymptotic_radius) {
+    if (use_series(z[i]) && std::norm(z[i]) <= goertzel_radius * goertzel_radius) {
       index[filled] = i;
       group[filled] = z[i];
       if (++filled == lanes) flush();
