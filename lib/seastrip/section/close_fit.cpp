@@ -100,6 +100,60 @@ std::vector<Point2> panel_nodes(const std::vector<Point2>& input, int panels, do
   return nodes;
 }
 
+// Solves A X = B in place (A overwritten by its LU factors, B by X): Gaussian
+// elimination with partial pivoting (Golub & Van Loan, Matrix Computations, alg.
+// 3.4.1). Why not Eigen::PartialPivLU: at the P ~ 20..80 unknowns of a section it
+// spends as long as the elimination on std::abs (hypot) for the matrix 1-norm it
+// keeps for rcond() and for the pivot search; this pivots on |a|^2 and needs
+// neither. Products written out in real arithmetic: std::complex's operator*
+// carries the C99 NaN-recovery branch (__muldc3), which also blocks vectorising.
+void solve_in_place(Eigen::MatrixXcd& A, Eigen::Ref<Eigen::MatrixXcd> B) {
+  const Index n = A.rows();
+  // x -= l u over a column segment, l the column, u a scalar.
+  auto update = [](cd* x, const cd* l, cd u, Index count) {
+    const double ur = u.real(), ui = u.imag();
+    for (Index i = 0; i < count; ++i) {
+      const double lr = l[i].real(), li = l[i].imag();
+      x[i] = cd(x[i].real() - (lr * ur - li * ui), x[i].imag() - (lr * ui + li * ur));
+    }
+  };
+  auto reciprocal = [](cd w) {
+    const double norm = std::norm(w);
+    return cd(w.real() / norm, -w.imag() / norm);
+  };
+  for (Index k = 0; k < n; ++k) {
+    Index pivot = k;
+    double best = std::norm(A(k, k));
+    for (Index i = k + 1; i < n; ++i) {
+      const double size = std::norm(A(i, k));
+      if (size > best) best = size, pivot = i;
+    }
+    if (!(best > 0.0)) throw Error("close-fit: singular influence matrix");
+    if (pivot != k) {
+      A.row(k).swap(A.row(pivot));
+      B.row(k).swap(B.row(pivot));
+    }
+    const cd inv = reciprocal(A(k, k));
+    const Index below = n - k - 1;
+    cd* lk = A.col(k).data() + k + 1;
+    for (Index i = 0; i < below; ++i) {
+      const cd a = lk[i];
+      lk[i] = cd(a.real() * inv.real() - a.imag() * inv.imag(), a.real() * inv.imag() + a.imag() * inv.real());
+    }
+    for (Index j = k + 1; j < n; ++j) update(A.col(j).data() + k + 1, lk, A(k, j), below);
+    for (Index j = 0; j < B.cols(); ++j) update(B.col(j).data() + k + 1, lk, B(k, j), below);
+  }
+  for (Index j = 0; j < B.cols(); ++j) {
+    cd* x = B.col(j).data();
+    for (Index k = n - 1; k >= 0; --k) {
+      const cd inv = reciprocal(A(k, k));
+      const cd b = x[k];
+      x[k] = cd(b.real() * inv.real() - b.imag() * inv.imag(), b.real() * inv.imag() + b.imag() * inv.real());
+      update(x, A.col(k).data(), x[k], k);
+    }
+  }
+}
+
 }  // namespace
 
 CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& options) {
@@ -368,8 +422,10 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
   Eigen::MatrixXcd rhs_a = Eigen::MatrixXcd::Zero(P, 2);
   rhs_a.col(0).head(N) = sec.mode_normal_.col(0).cast<cd>();
   rhs_a.col(1).head(N) = sec.mode_normal_.col(2).cast<cd>();
-  const Eigen::VectorXcd sigma3 = Eigen::PartialPivLU<Eigen::MatrixXcd>(A_s).solve(rhs_s);
-  const Eigen::MatrixXcd sigma24 = Eigen::PartialPivLU<Eigen::MatrixXcd>(A_a).solve(rhs_a);
+  solve_in_place(A_s, rhs_s);
+  solve_in_place(A_a, rhs_a);
+  const Eigen::VectorXcd& sigma3 = rhs_s;
+  const Eigen::MatrixXcd& sigma24 = rhs_a;
 
   auto sol = std::unique_ptr<CloseFitSolution>(new CloseFitSolution());
   sol->section_ = std::move(panels);
