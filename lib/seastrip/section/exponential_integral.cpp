@@ -72,7 +72,9 @@ cd e1_series_sum(cd z) {
 // |z| <= 12, stays below 1e-14 relative to gamma + ln(-z) + the sum. The
 // degree comes a priori from |z| (series_degree); the lanes are independent, which
 // hides the latency of the recurrence and lets it vectorise.
-constexpr std::size_t lanes = 4;
+// Eight lanes: four SSE2 pairs of independent chains cover the multiply-add
+// latency (four lanes measured 30% slower, sixteen slower again: idle lanes).
+constexpr std::size_t lanes = 8;
 // Beyond |z| ~ 12 on the cut the recurrence's rounding grows past that of the
 // term-by-term sum (1.5e-13 at |z| = 50 against 2e-14), so it serves |z| <= 12 only
 // (the whole series region of a close-fit section up to K T ~ 6); the point
