@@ -88,6 +88,32 @@ std::string rao_text(const Run& run) {
       }
       out += t.str();
     }
+  if (!c.points.empty()) {
+    // Per point the largest acceleration a lashing feels (a - g in ship axes,
+    // per metre of wave amplitude) over the frequencies, and where it occurs.
+    out += "\npoints: peak felt acceleration per unit wave amplitude [m/s^2 per m] (longitudinal, transverse, vertical) and its period\n";
+    io::TextTable t({"point", "speed", "heading", "a_x", "T [s]", "a_y", "T [s]", "a_z", "T [s]"});
+    for (std::size_t p = 0; p < c.points.size(); ++p)
+      for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s)
+        for (std::size_t b = 0; b < c.analysis.headings_deg.size(); ++b) {
+          std::vector<std::string> row{c.points[p].name, fmt::format("{:g}", c.analysis.speeds[s]),
+                                       fmt::format("{:g}", c.analysis.headings_deg[b])};
+          for (int k = 0; k < 3; ++k) {
+            double best = 0.0, period = 0.0;
+            for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
+              const double a = std::abs(r.points[s][b][w][p].felt_acceleration(k));
+              if (a > best) {
+                best = a;
+                period = 2 * std::numbers::pi / c.analysis.omega[w];
+              }
+            }
+            row.push_back(fmt::format("{:.4g}", best));
+            row.push_back(fmt::format("{:.2f}", period));
+          }
+          t.add_row(row);
+        }
+    out += t.str();
+  }
   return out;
 }
 

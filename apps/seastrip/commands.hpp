@@ -36,5 +36,6 @@ void add_barge_command(CLI::App& app);
 void add_section_command(CLI::App& app);
 void add_hull_command(CLI::App& app);
 void add_rao_command(CLI::App& app);  // `rao` and `coefficients`
+void add_response_command(CLI::App& app);
 
 }  // namespace seastrip::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   seastrip::cli::add_section_command(app);
   seastrip::cli::add_barge_command(app);
   seastrip::cli::add_rao_command(app);
+  seastrip::cli::add_response_command(app);
   seastrip::cli::add_hull_command(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,162 @@
+// seastrip response CASE --hs H --tp T: short-term statistics in an irregular sea.
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+#include <numbers>
+
+#include "commands.hpp"
+#include "seastrip/core/dof.hpp"
+#include "seastrip/core/error.hpp"
+#include "seastrip/io/hull_files.hpp"
+#include "seastrip/io/json.hpp"
+#include "seastrip/io/text_table.hpp"
+#include "seastrip/motion/response.hpp"
+#include "seastrip/section/section_model.hpp"
+
+namespace seastrip::cli {
+
+void add_response_command(CLI::App& app) {
+  struct Options {
+    std::string case_path;
+    double hs = 0.0, tp = 0.0, gamma = 3.3;
+    std::string spectrum = "jonswap";
+    double spreading = 0.0;  // 0: long-crested
+    double duration = 3.0 * 3600.0;
+    OutputOptions output;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("response", "Short-term statistics of the motions in an irregular sea");
+  cmd->add_option("case", opt->case_path, "Case file (YAML)")->required();
+  cmd->add_option("--hs", opt->hs, "Significant wave height [m]")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--tp", opt->tp, "Peak period [s]")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--spectrum", opt->spectrum, "jonswap | pm (Pierson-Moskowitz)")
+      ->check(CLI::IsMember({"jonswap", "pm"}))
+      ->default_str("jonswap");
+  cmd->add_option("--gamma", opt->gamma, "JONSWAP peak enhancement")->check(CLI::Range(1.0, 20.0))->default_str("3.3");
+  cmd->add_option("--spreading", opt->spreading,
+                  "cos^2s spreading exponent s over the case's headings (default: long-crested)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--duration", opt->duration, "Duration for the most probable maximum [s]")
+      ->check(CLI::PositiveNumber)
+      ->default_str("10800");
+  add_output_options(*cmd, opt->output);
+
+  cmd->callback([opt] {
+    const io::PreparedCase pc = io::prepare_case(io::read_case_file(opt->case_path));
+    const auto model = make_section_model(pc.case_file.analysis.method);
+    const SeakeepingInput input = io::seakeeping_input(pc);
+    const SeakeepingResult run = run_seakeeping(input, *model);
+    SeaState sea;
+    sea.spectrum = opt->spectrum == "pm" ? WaveSpectrum(PiersonMoskowitz{opt->hs, opt->tp})
+                                         : WaveSpectrum(Jonswap(opt->hs, opt->tp, opt->gamma));
+    if (opt->spreading > 0.0) sea.spreading = opt->spreading;
+    sea.duration = opt->duration;
+    const ShortTermResponse r = short_term_response(input, run, sea);
+    warn(pc.warnings);
+    warn(run.warnings);
+    warn(r.warnings);
+    const auto& c = pc.case_file;
+    const double deg = 180.0 / std::numbers::pi;
+
+    if (opt->output.format == Format::json) {
+      nlohmann::json j{{"name", c.name},
+                       {"omega", c.analysis.omega},
+                       {"speeds", c.analysis.speeds},
+                       {"headings_deg", c.analysis.headings_deg},
+                       {"spectrum", {{"type", opt->spectrum}, {"hs", opt->hs}, {"tp", opt->tp}, {"gamma", opt->gamma}}},
+                       {"spreading", opt->spreading > 0.0 ? nlohmann::json(opt->spreading) : nlohmann::json(nullptr)},
+                       {"duration", opt->duration},
+                       {"wave_significant_height_on_grid", r.wave_significant_height_on_grid}};
+      nlohmann::json dofs = nlohmann::json::array();
+      for (auto n : kDofNames) dofs.push_back(std::string(n));
+      j["dofs"] = dofs;
+      auto field = [&](auto get) {
+        nlohmann::json a = nlohmann::json::array();
+        for (const auto& per_speed : r.motions) {
+          nlohmann::json s = nlohmann::json::array();
+          for (const auto& per_heading : per_speed) {
+            nlohmann::json h = nlohmann::json::array();
+            for (const auto& v : per_heading) h.push_back(get(v));
+            s.push_back(h);
+          }
+          a.push_back(s);
+        }
+        return a;
+      };
+      j["significant_amplitude"] = field([](const ResponseValue& v) { return v.statistics.significant_amplitude; });
+      j["rms"] = field([](const ResponseValue& v) { return v.statistics.rms; });
+      j["zero_crossing_period"] = field([](const ResponseValue& v) { return v.statistics.zero_crossing_period; });
+      j["most_probable_maximum"] = field([](const ResponseValue& v) { return v.most_probable_maximum; });
+      nlohmann::json points = nlohmann::json::array();
+      for (std::size_t p = 0; p < c.points.size(); ++p) {
+        auto axes = [&](auto member, auto get) {
+          nlohmann::json a = nlohmann::json::array();
+          for (const auto& per_speed : r.points) {
+            nlohmann::json s = nlohmann::json::array();
+            for (const auto& per_heading : per_speed) {
+              const AxisValues& v = per_heading[p].*member;
+              s.push_back({get(v[0]), get(v[1]), get(v[2])});
+            }
+            a.push_back(s);
+          }
+          return a;
+        };
+        auto sig = [](const ResponseValue& v) { return v.statistics.significant_amplitude; };
+        auto mpm = [](const ResponseValue& v) { return v.most_probable_maximum; };
+        points.push_back({{"name", c.points[p].name},
+                          {"significant_motion", axes(&PointStatistics::motion, sig)},
+                          {"significant_velocity", axes(&PointStatistics::velocity, sig)},
+                          {"significant_acceleration", axes(&PointStatistics::acceleration, sig)},
+                          {"significant_felt_acceleration", axes(&PointStatistics::felt_acceleration, sig)},
+                          {"most_probable_maximum_felt_acceleration", axes(&PointStatistics::felt_acceleration, mpm)}});
+      }
+      j["points"] = points;
+      j["warnings"] = r.warnings;
+      emit(opt->output, to_text(j));
+      return;
+    }
+
+    std::string out = fmt::format(
+        "{}: short-term response, {} Hs {:g} m, Tp {:g} s, {}; most probable maxima in {:g} h\n"
+        "(the frequency grid holds Hs {:.3g} m of the spectrum)\n",
+        c.name, opt->spectrum == "pm" ? "Pierson-Moskowitz" : fmt::format("JONSWAP gamma {:g},", opt->gamma), opt->hs,
+        opt->tp, opt->spreading > 0.0 ? fmt::format("short-crested cos^2s, s = {:g}", opt->spreading) : "long-crested",
+        opt->duration / 3600.0, r.wave_significant_height_on_grid);
+    for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s)
+      for (std::size_t b = 0; b < c.analysis.headings_deg.size(); ++b) {
+        out += fmt::format("\nspeed {:g} m/s, heading {:g} deg\n", c.analysis.speeds[s], c.analysis.headings_deg[b]);
+        io::TextTable t({"motion", "significant amplitude", "rms", "Tz [s]", "most probable max", "unit"});
+        for (int d = 0; d < 6; ++d) {
+          const ResponseValue& v = r.motions[s][b][static_cast<std::size_t>(d)];
+          const double k = is_rotation(d) ? deg : 1.0;
+          if (v.statistics.rms < 1e-9) {  // a motion this heading cannot excite: rounding noise
+            t.add_row({std::string(kDofNames[d]), "0", "0", "-", "0", is_rotation(d) ? "deg" : "m"});
+            continue;
+          }
+          t.add_row({std::string(kDofNames[d]), fmt::format("{:.4g}", v.statistics.significant_amplitude * k),
+                     fmt::format("{:.4g}", v.statistics.rms * k),
+                     v.statistics.rms > 1e-12 ? fmt::format("{:.2f}", v.statistics.zero_crossing_period) : "-",
+                     fmt::format("{:.4g}", v.most_probable_maximum * k), is_rotation(d) ? "deg" : "m"});
+        }
+        for (std::size_t p = 0; p < c.points.size(); ++p) {
+          const PointStatistics& ps = r.points[s][b][p];
+          const char* axis[3] = {"x", "y", "z"};
+          for (int k = 0; k < 3; ++k) {
+            const ResponseValue& v = ps.felt_acceleration[static_cast<std::size_t>(k)];
+            if (v.statistics.rms < 1e-9) {
+              t.add_row({fmt::format("{}: felt a_{}", c.points[p].name, axis[k]), "0", "0", "-", "0", "m/s2"});
+              continue;
+            }
+            t.add_row({fmt::format("{}: felt a_{}", c.points[p].name, axis[k]),
+                       fmt::format("{:.4g}", v.statistics.significant_amplitude), fmt::format("{:.4g}", v.statistics.rms),
+                       v.statistics.rms > 1e-12 ? fmt::format("{:.2f}", v.statistics.zero_crossing_period) : "-",
+                       fmt::format("{:.4g}", v.most_probable_maximum), "m/s2"});
+          }
+        }
+        out += t.str();
+      }
+    emit(opt->output, out);
+  });
+}
+
+}  // namespace seastrip::cli

@@ -1,0 +1,1 @@
+seastrip_test(test_motion SOURCES test_response.cpp LINK seastrip_motion)

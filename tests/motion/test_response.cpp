@@ -1,0 +1,91 @@
+// The short-term statistics' plumbing: RAOs of 1 must give back the sea.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "seastrip/motion/response.hpp"
+
+namespace seastrip {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// A run whose heave RAO is 1 everywhere and whose other motions are 0, with a
+// point at G (so its motion is the heave), at headings every 15 deg.
+struct FlatRun {
+  SeakeepingInput in;
+  SeakeepingResult r;
+  explicit FlatRun(double speed) {
+    for (int i = 0; i < 800; ++i) in.omega.push_back(0.05 + 4.95 * i / 799.0);
+    for (int i = 0; i < 24; ++i) in.headings.push_back(-pi + 2 * pi * i / 24.0);
+    in.speeds = {speed};
+    in.points = {in.hydrostatics.centre_of_gravity};
+    Vector6cd x = Vector6cd::Zero();
+    x(2) = 1.0;
+    r.motion.assign(1, std::vector<std::vector<Vector6cd>>(in.headings.size(), std::vector<Vector6cd>(in.omega.size(), x)));
+    PointResponse p;
+    p.motion = Eigen::Vector3cd(0.0, 0.0, 1.0);
+    p.velocity = p.acceleration = p.felt_acceleration = Eigen::Vector3cd::Zero();
+    r.points.assign(1, std::vector<std::vector<std::vector<PointResponse>>>(
+                           in.headings.size(), std::vector<std::vector<PointResponse>>(in.omega.size(), {p})));
+  }
+};
+
+TEST(ShortTermResponse, FlatRaoReproducesTheWave) {
+  // 4 sqrt(m0) of the response = Hs, to the share of the spectrum beyond the
+  // 0.05-5 rad/s grid (3e-4 for a JONSWAP peak at 8 s), so 1e-3.
+  const FlatRun run(0.0);
+  SeaState sea;
+  sea.spectrum = Jonswap(3.0, 8.0);
+  const ShortTermResponse r = short_term_response(run.in, run.r, sea);
+  for (std::size_t b = 0; b < run.in.headings.size(); ++b) {
+    EXPECT_NEAR(r.motions[0][b][2].statistics.significant_double_amplitude, 3.0, 3e-3);
+    EXPECT_EQ(r.motions[0][b][3].statistics.rms, 0.0);
+    EXPECT_NEAR(r.points[0][b][0].motion[2].statistics.significant_double_amplitude, 3.0, 3e-3);
+  }
+  EXPECT_TRUE(r.warnings.empty());
+}
+
+TEST(ShortTermResponse, ShortCrestedFlatRaoIsTheSameSea) {
+  // Spreading redistributes the energy over directions with weights summing to
+  // 1: with the same RAO in every direction nothing may change.
+  const FlatRun run(0.0);
+  SeaState sea;
+  sea.spectrum = PiersonMoskowitz{2.0, 7.0};
+  sea.spreading = 2.0;
+  const ShortTermResponse r = short_term_response(run.in, run.r, sea);
+  SeaState long_crested = sea;
+  long_crested.spreading.reset();
+  const ShortTermResponse l = short_term_response(run.in, run.r, long_crested);
+  EXPECT_NEAR(r.motions[0][5][2].statistics.rms, l.motions[0][5][2].statistics.rms, 1e-12);
+}
+
+TEST(ShortTermResponse, SpeedShiftsTheZeroCrossingPeriod) {
+  // Head seas shorten the encounter period, following seas lengthen it (the
+  // wave-domain moments of wave/statistics.hpp); m0 stays the same.
+  const FlatRun still(0.0), moving(5.0);
+  SeaState sea;
+  sea.spectrum = PiersonMoskowitz{2.0, 9.0};
+  const ShortTermResponse r0 = short_term_response(still.in, still.r, sea);
+  const ShortTermResponse r5 = short_term_response(moving.in, moving.r, sea);
+  const std::size_t head = 0;  // heading -180 deg = 180: head seas
+  const std::size_t beam = 18; // 90 deg
+  EXPECT_LT(r5.motions[0][head][2].statistics.zero_crossing_period, r0.motions[0][head][2].statistics.zero_crossing_period);
+  EXPECT_NEAR(r5.motions[0][beam][2].statistics.zero_crossing_period, r0.motions[0][beam][2].statistics.zero_crossing_period,
+              1e-9);
+  EXPECT_NEAR(r5.motions[0][head][2].statistics.rms, r0.motions[0][head][2].statistics.rms, 1e-12);
+}
+
+TEST(ShortTermResponse, WarnsWhenTheGridMissesTheSpectrum) {
+  FlatRun run(0.0);
+  SeaState sea;
+  sea.spectrum = PiersonMoskowitz{2.0, 40.0};                            // peak at 0.157 rad/s
+  run.in.omega.erase(run.in.omega.begin(), run.in.omega.begin() + 100);  // grid from 0.67 rad/s: the peak is outside
+  for (auto& per_heading : run.r.motion[0]) per_heading.resize(run.in.omega.size());
+  for (auto& per_heading : run.r.points[0]) per_heading.resize(run.in.omega.size());
+  EXPECT_FALSE(short_term_response(run.in, run.r, sea).warnings.empty());
+}
+
+}  // namespace
+}  // namespace seastrip
