@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 #include <numeric>
 
 #include "seastrip/core/error.hpp"
@@ -56,6 +57,11 @@ ShortTermResponse short_term_response(const SeakeepingInput& in, const Seakeepin
         directions.emplace_back(b, 1.0);
       } else {
         const DirectionalWeights dw = direction_weights(CosineSpreading(*sea.spreading, in.headings[b]), sorted);
+        if (dw.captured < 0.95 && s == 0)
+          out.warnings.push_back(fmt::format(
+              "mean direction {:.4g} deg: the run's {} headings cover only {:.0f}% of the spreading; the weights are "
+              "renormalised, so give headings all round (e.g. every 15 deg) for short-crested seas",
+              in.headings[b] * 180.0 / std::numbers::pi, nb, 100.0 * dw.captured));
         for (std::size_t i = 0; i < nb; ++i)
           if (dw.weights(static_cast<Eigen::Index>(i)) > 0.0)
             directions.emplace_back(order[i], dw.weights(static_cast<Eigen::Index>(i)));
