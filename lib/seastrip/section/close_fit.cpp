@@ -354,13 +354,19 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
   const CloseFitSection& sec = *panels;
   const double K = omega * omega / env.g;
   const double log_K = std::log(K);
+  const double inv_K = 1.0 / K;
   const Index N = sec.n_body_, P = sec.n_body_ + sec.n_lid_;
 
   // Influence matrices. Rows: the N body midpoints (normal velocity), then the lid
   // midpoints (the damped lid condition, close_fit.hpp). Columns: body then lid panels. Each panel has a
   // mirror twin of equal (symmetric problem) or opposite (antisymmetric) strength.
-  Eigen::MatrixXcd A_s = Eigen::MatrixXcd::Zero(P, P), A_a = Eigen::MatrixXcd::Zero(P, P);
-  Eigen::MatrixXcd pot_s = Eigen::MatrixXcd::Zero(N, P), pot_a = Eigen::MatrixXcd::Zero(N, P);
+  // Started from the frequency-independent Rankine part; the wave part is added.
+  Eigen::MatrixXcd A_s(P, P), A_a(P, P);
+  A_s.topRows(N) = sec.rankine_normal_[0].cast<cd>();
+  A_a.topRows(N) = sec.rankine_normal_[1].cast<cd>();
+  A_s.bottomRows(P - N).setZero();
+  A_a.bottomRows(P - N).setZero();
+  Eigen::MatrixXcd pot_s = sec.rankine_potential_[0].cast<cd>(), pot_a = sec.rankine_potential_[1].cast<cd>();
   std::vector<WaveEndpoint> ends(sec.ends_.size());
   // e^v = e^{K (z + i y)} e^{K (zeta - i eta)}: one complex exponential per point
   // instead of one per pair (both factors have modulus <= 1).
@@ -377,6 +383,7 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
     for (int m = 0; m < 2; ++m) {
       const Point2 pm = m == 0 ? p : mirror(p);
       const double sign = m == 0 ? 1.0 : -1.0;
+      const double nu_r = n.y(), nu_i = sign * n.x();
       const cd field_factor = std::exp(K * cd(pm.y(), pm.x()));
       const cd* log_minus_w = sec.log_minus_w_.data() + static_cast<std::size_t>(2 * f + m) * ends.size();
       for (std::size_t e = 0; e < ends.size(); ++e) {
@@ -393,15 +400,26 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
       }
       for (Index j = 0; j < P; ++j) {
         const auto& pe = sec.panel_end_[static_cast<std::size_t>(j)];
-        const GreenValue g = wave_panel_integral(ends[static_cast<std::size_t>(pe[0])], ends[static_cast<std::size_t>(pe[1])],
-                                                 sec.tangent_[static_cast<std::size_t>(j)], K);
+        const WaveEndpoint& ea = ends[static_cast<std::size_t>(pe[0])];
+        const WaveEndpoint& eb = ends[static_cast<std::size_t>(pe[1])];
         if (body) {
-          const cd dn = sign * n.x() * g.d_dy + n.y() * g.d_dz;
+          // wave_panel_integral written out for what a body row needs: with
+          // 1/c = t_z + i t_y (green_function.cpp) and nu = n_z + i n_y (the field
+          // normal, mirrored), d/dn = -2 Re(dH mu) + 2 pi i Re(dE mu), mu = nu / c,
+          // and the value -2 Re(dPhi / c) / K + 2 pi i Re(dE / c) / K; real
+          // arithmetic, as std::complex products carry the __muldc3 branch.
+          const Point2& t = sec.tangent_[static_cast<std::size_t>(j)];
+          const double cr = t.y(), ci = t.x();
+          const double mur = cr * nu_r - ci * nu_i, mui = cr * nu_i + ci * nu_r;
+          const cd dh = eb.h - ea.h, de = eb.exp_v - ea.exp_v, dp = eb.phi - ea.phi;
+          const cd dn(-2.0 * (dh.real() * mur - dh.imag() * mui), 2.0 * pi * (de.real() * mur - de.imag() * mui));
+          const cd value(-2.0 * inv_K * (dp.real() * cr - dp.imag() * ci), 2.0 * pi * inv_K * (de.real() * cr - de.imag() * ci));
           A_s(f, j) += dn;
           A_a(f, j) += sign * dn;
-          pot_s(f, j) += g.value;
-          pot_a(f, j) += sign * g.value;
+          pot_s(f, j) += value;
+          pot_a(f, j) += sign * value;
         } else {
+          const GreenValue g = wave_panel_integral(ea, eb, sec.tangent_[static_cast<std::size_t>(j)], K);
           // (d/dz - K (1 + i w)) phi = 0. Body sources satisfy the free-surface
           // condition there exactly (and have no Rankine part on z = 0), so only
           // -i K w G is left of them; lid sources add their own jump.
@@ -412,10 +430,6 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
       }
     }
   }
-  A_s.topRows(N) += sec.rankine_normal_[0].cast<cd>();
-  A_a.topRows(N) += sec.rankine_normal_[1].cast<cd>();
-  pot_s += sec.rankine_potential_[0].cast<cd>();
-  pot_a += sec.rankine_potential_[1].cast<cd>();
 
   Eigen::VectorXcd rhs_s = Eigen::VectorXcd::Zero(P);
   rhs_s.head(N) = sec.mode_normal_.col(1).cast<cd>();
