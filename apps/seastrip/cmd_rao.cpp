@@ -145,6 +145,7 @@ std::string coefficients_text(const Run& run) {
   const auto& r = run.result;
   std::string out = fmt::format("{}: added mass and damping about G by strip theory ({} sections)\n\n", c.name,
                                 c.analysis.method);
+  out += natural_modes_text(r) + "\n";
   for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s) {
     out += fmt::format("speed {:.3g} m/s (omega = frequency of oscillation)\n", c.analysis.speeds[s]);
     io::TextTable t({"omega", "A22", "B22", "A33", "B33", "A44", "B44", "A55", "B55", "A35", "B35", "A24", "A66"});
