@@ -100,58 +100,67 @@ std::vector<Point2> panel_nodes(const std::vector<Point2>& input, int panels, do
   return nodes;
 }
 
-// Solves A X = B in place (A overwritten by its LU factors, B by X): Gaussian
-// elimination with partial pivoting (Golub & Van Loan, Matrix Computations, alg.
-// 3.4.1). Why not Eigen::PartialPivLU: at the P ~ 20..80 unknowns of a section it
-// spends as long as the elimination on std::abs (hypot) for the matrix 1-norm it
-// keeps for rcond() and for the pivot search; this pivots on |a|^2 and needs
-// neither. Products written out in real arithmetic: std::complex's operator*
-// carries the C99 NaN-recovery branch (__muldc3), which also blocks vectorising.
-void solve_in_place(Eigen::MatrixXcd& A, Eigen::Ref<Eigen::MatrixXcd> B) {
-  const Index n = A.rows();
-  // x -= l u over a column segment, l the column, u a scalar.
-  auto update = [](cd* x, const cd* l, cd u, Index count) {
-    const double ur = u.real(), ui = u.imag();
+// Solves A X = B (B overwritten by X): Gaussian elimination with partial pivoting
+// (Golub & Van Loan, Matrix Computations, alg. 3.4.1) on the real and imaginary
+// parts held apart. Why not Eigen::PartialPivLU: at the P ~ 20..80 unknowns of a
+// section it spends as long as the elimination on std::abs (hypot) for the matrix
+// 1-norm it keeps for rcond() and for the pivot search; this pivots on |a|^2 and
+// needs neither. Split parts make the rank-1 update four plain real
+// multiply-adds over contiguous columns, which vectorise (interleaved std::complex
+// products do not, and carry the __muldc3 NaN branch).
+void solve_in_place(const Eigen::MatrixXcd& A, Eigen::Ref<Eigen::MatrixXcd> B) {
+  const Index n = A.rows(), m = B.cols();
+  Eigen::MatrixXd ar = A.real(), ai = A.imag();
+  Eigen::MatrixXd br = B.real(), bi = B.imag();
+  // x -= l u over a column segment (parts xr, xi, lr, li), u a complex scalar.
+  // (__restrict: the four columns never overlap, which lets the loop vectorise.)
+  auto update = [](double* __restrict xr, double* __restrict xi, const double* __restrict lr,
+                   const double* __restrict li, double ur, double ui, Index count) {
     for (Index i = 0; i < count; ++i) {
-      const double lr = l[i].real(), li = l[i].imag();
-      x[i] = cd(x[i].real() - (lr * ur - li * ui), x[i].imag() - (lr * ui + li * ur));
+      xr[i] -= lr[i] * ur - li[i] * ui;
+      xi[i] -= lr[i] * ui + li[i] * ur;
     }
-  };
-  auto reciprocal = [](cd w) {
-    const double norm = std::norm(w);
-    return cd(w.real() / norm, -w.imag() / norm);
   };
   for (Index k = 0; k < n; ++k) {
     Index pivot = k;
-    double best = std::norm(A(k, k));
+    double best = ar(k, k) * ar(k, k) + ai(k, k) * ai(k, k);
     for (Index i = k + 1; i < n; ++i) {
-      const double size = std::norm(A(i, k));
+      const double size = ar(i, k) * ar(i, k) + ai(i, k) * ai(i, k);
       if (size > best) best = size, pivot = i;
     }
     if (!(best > 0.0)) throw Error("close-fit: singular influence matrix");
     if (pivot != k) {
-      A.row(k).swap(A.row(pivot));
-      B.row(k).swap(B.row(pivot));
+      ar.row(k).swap(ar.row(pivot));
+      ai.row(k).swap(ai.row(pivot));
+      br.row(k).swap(br.row(pivot));
+      bi.row(k).swap(bi.row(pivot));
     }
-    const cd inv = reciprocal(A(k, k));
+    const double inv_r = ar(k, k) / best, inv_i = -ai(k, k) / best;
     const Index below = n - k - 1;
-    cd* lk = A.col(k).data() + k + 1;
+    double* lr = ar.col(k).data() + k + 1;  // the multipliers, in place
+    double* li = ai.col(k).data() + k + 1;
     for (Index i = 0; i < below; ++i) {
-      const cd a = lk[i];
-      lk[i] = cd(a.real() * inv.real() - a.imag() * inv.imag(), a.real() * inv.imag() + a.imag() * inv.real());
+      const double r = lr[i], im = li[i];
+      lr[i] = r * inv_r - im * inv_i;
+      li[i] = r * inv_i + im * inv_r;
     }
-    for (Index j = k + 1; j < n; ++j) update(A.col(j).data() + k + 1, lk, A(k, j), below);
-    for (Index j = 0; j < B.cols(); ++j) update(B.col(j).data() + k + 1, lk, B(k, j), below);
+    for (Index j = k + 1; j < n; ++j) update(ar.col(j).data() + k + 1, ai.col(j).data() + k + 1, lr, li, ar(k, j), ai(k, j), below);
+    for (Index j = 0; j < m; ++j) update(br.col(j).data() + k + 1, bi.col(j).data() + k + 1, lr, li, br(k, j), bi(k, j), below);
   }
-  for (Index j = 0; j < B.cols(); ++j) {
-    cd* x = B.col(j).data();
+  for (Index j = 0; j < m; ++j) {
+    double* xr = br.col(j).data();
+    double* xi = bi.col(j).data();
     for (Index k = n - 1; k >= 0; --k) {
-      const cd inv = reciprocal(A(k, k));
-      const cd b = x[k];
-      x[k] = cd(b.real() * inv.real() - b.imag() * inv.imag(), b.real() * inv.imag() + b.imag() * inv.real());
-      update(x, A.col(k).data(), x[k], k);
+      const double d = ar(k, k) * ar(k, k) + ai(k, k) * ai(k, k);
+      const double inv_r = ar(k, k) / d, inv_i = -ai(k, k) / d;
+      const double r = xr[k], im = xi[k];
+      xr[k] = r * inv_r - im * inv_i;
+      xi[k] = r * inv_i + im * inv_r;
+      update(xr, xi, ar.col(k).data(), ai.col(k).data(), xr[k], xi[k], k);
     }
   }
+  B.real() = br;
+  B.imag() = bi;
 }
 
 }  // namespace
