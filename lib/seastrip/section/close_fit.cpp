@@ -398,7 +398,9 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
       for (std::size_t e = 0; e < ends.size(); ++e) {
         const Point2& q = sec.ends_[e];
         v[e] = K * cd(pm.y() + q.y(), pm.x() - q.x()) + 0.0;  // -0 -> +0, see green_function.cpp
-        exp_v[e] = field_factor * end_factor[e];
+        const cd a = end_factor[e];  // field_factor * a, without the __muldc3 branch
+        exp_v[e] = {field_factor.real() * a.real() - field_factor.imag() * a.imag(),
+                    field_factor.real() * a.imag() + field_factor.imag() * a.real()};
         log_minus_v[e] = log_K + log_minus_w[e];
       }
       continued_scaled_exponential_integral_e1(v, exp_v, log_minus_v, h);

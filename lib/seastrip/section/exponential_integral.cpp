@@ -268,7 +268,8 @@ void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<c
     e1_series_sums(group, sum, filled);
     for (std::size_t l = 0; l < filled; ++l) {
       const std::size_t i = index[l];
-      h[i] = -exp_z[i] * (euler_gamma + log_minus_z[i] + sum[l]);
+      const cd a = exp_z[i], b = euler_gamma + log_minus_z[i] + sum[l];
+      h[i] = {a.imag() * b.imag() - a.real() * b.real(), -(a.real() * b.imag() + a.imag() * b.real())};  // -a b
     }
     filled = 0;
   };
