@@ -1,2 +1,3 @@
 seastrip_test(test_io SOURCES test_mesh_import.cpp test_offsets.cpp test_case_file.cpp test_output_files.cpp
               LINK seastrip_io)
+seastrip_test(test_wamit SOURCES test_wamit.cpp LINK seastrip_io)

@@ -1,0 +1,54 @@
+#pragma once
+// WAMIT numeric output files (WAMIT User Manual v7, ch. 3 "Definition of
+// quantities", sec. 5.2 "Numeric output files", sec. 5.6 ".hst") from one
+// seakeeping run, so OpenFAST HydroDyn, OrcaFlex or WEC-Sim can read
+// seastrip's numbers as if WAMIT had made them.
+//
+//   .1    PER I J Abar Bbar          Abar = A / (rho L^k), Bbar = B / (rho L^k omega)
+//   .3    PER BETA I Mod Pha Re Im   Xbar = X / (rho g A L^m)   (excitation)
+//   .4    PER BETA I Mod Pha Re Im   xibar = xi / (A / L^n)     (RAOs)
+//   .hst  I J Cbar                   Cbar = C / (rho g L^k')
+// with k = 3, 4, 5 for none, one or both of I, J rotations, k' = k - 1,
+// m = 2 (force) or 3 (moment), n = 0 (translation) or 1 (rotation). I is the
+// force mode, J the motion mode, modes 1..6 = surge..yaw. PER is the period
+// [s], BETA the direction of wave travel from +x [deg] (WAMIT's beta is
+// seastrip's heading). The files have no header: WAMIT writes none and
+// HydroDyn reads from the first line.
+//
+// Phase: WAMIT takes every quantity as Re{X e^{i omega t}} with the incident
+// wave Re{A e^{i(omega t - k(x cos beta + y sin beta))}} (manual ch. 3), which
+// is seastrip's convention (DESIGN.md), so Re, Im are ours as they are and
+// Pha = arg(X) in degrees, a lead on the crest at the origin. No conjugation.
+//
+// Reference point: seastrip's matrices and RAOs are about G, so the files are
+// about G: a user sets WAMIT's (HydroDyn's PtfmRefzt etc.) reference point there.
+//
+// Only the zero-speed results go out: WAMIT files describe a body without
+// forward speed.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "seastrip/motion/seakeeping.hpp"
+
+namespace seastrip::io {
+
+struct WamitFiles {
+  std::string added_mass_damping;  // .1
+  std::string excitation;          // .3
+  std::string motions;             // .4
+  std::string stiffness;           // .hst
+};
+
+// The texts of the files. `length` is WAMIT's ULEN (> 0). Throws InputError
+// when the run has no zero speed or the length is not positive.
+WamitFiles wamit_files(const SeakeepingInput& input, const SeakeepingResult& result, double length = 1.0);
+
+// Writes base.1, base.3, base.4, base.hst (each atomically; all texts are made
+// before the first is written) and returns their paths. Throws InputError
+// naming the path when a file cannot be written.
+std::vector<std::filesystem::path> write_wamit(const std::filesystem::path& base, const SeakeepingInput& input,
+                                               const SeakeepingResult& result, double length = 1.0);
+
+}  // namespace seastrip::io

@@ -1,0 +1,237 @@
+// WAMIT files: written from a small made-up run, read back the way HydroDyn's
+// WAMIT reader reads them (whitespace-separated numbers, one record a line;
+// the PER <= 0 rows of .1 have no damping column; .3/.4 take Re and Im, not
+// Mod and Pha), and turned back into seastrip's dimensional numbers.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "seastrip/core/error.hpp"
+#include "seastrip/io/wamit.hpp"
+#include "temp_dir.hpp"
+
+namespace seastrip::io {
+namespace {
+
+using testing::TempDir;
+using Rows = std::vector<std::vector<double>>;
+
+constexpr double pi = std::numbers::pi;
+
+// The reader: every line a record of whitespace-separated numbers.
+Rows read_rows(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  if (!in) throw std::runtime_error("cannot open " + p.string());
+  Rows rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::vector<double> row;
+    double v;
+    while (s >> v) row.push_back(v);
+    if (!s.eof()) throw std::runtime_error("not a number in " + p.string() + ": " + line);
+    if (!row.empty()) rows.push_back(row);
+  }
+  return rows;
+}
+
+int mode(double v) { return static_cast<int>(std::lround(v)) - 1; }
+
+// Made-up numbers, distinct per entry and of both signs, so a swapped I/J,
+// period or heading shows.
+struct Synthetic {
+  SeakeepingInput input;
+  SeakeepingResult result;
+};
+
+Synthetic synthetic() {
+  Synthetic c;
+  c.input.omega = {1.2, 0.4, 0.8};  // not sorted: the PER -1 / 0 rows must find the lowest/highest
+  c.input.headings = {pi, pi / 2};
+  c.input.speeds = {0.0};
+  c.input.environment.rho = 1025.0;
+  c.input.environment.g = 9.81;
+  auto entry = [](int i, int j, double w) { return (1 + i) * 1000.0 - (j + 1) * 37.0 + 101.0 * w * (i == j ? 1 : -1); };
+  c.result.radiation.resize(1);
+  for (std::size_t w = 0; w < c.input.omega.size(); ++w) {
+    RadiationMatrices m;
+    m.encounter_frequency = m.solved_frequency = c.input.omega[w];
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        m.added_mass(i, j) = entry(i, j, c.input.omega[w]) * std::pow(10.0, i + j);
+        m.damping(i, j) = -0.5 * entry(j, i, c.input.omega[w]) * std::pow(10.0, i + j);
+      }
+    c.result.radiation[0].push_back(m);
+  }
+  c.result.excitation.assign(1, std::vector<std::vector<WaveExcitation>>(2, std::vector<WaveExcitation>(3)));
+  c.result.motion.assign(1, std::vector<std::vector<Vector6cd>>(2, std::vector<Vector6cd>(3)));
+  for (int b = 0; b < 2; ++b)
+    for (int w = 0; w < 3; ++w)
+      for (int i = 0; i < 6; ++i) {
+        c.result.excitation[0][b][w].froude_krylov(i) = {1.0e5 * (i + 1) * (w + 1), -2.0e4 * (b + 1) + i};
+        c.result.excitation[0][b][w].diffraction(i) = {-3.0e3 * (b + w), 7.0e3 * (i - 2)};
+        c.result.motion[0][b][w](i) = std::polar(0.1 * (i + 1) + 0.01 * w, -2.5 + 0.7 * i + 0.3 * b);
+      }
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) c.result.stiffness(i, j) = (i == j ? 1.0e6 : -3.0e4) * (i + 1) + 11.0 * j;
+  return c;
+}
+
+// Relative to the printed 10 significant digits.
+void expect_close(double got, double want, const std::string& what) {
+  EXPECT_NEAR(got, want, 1e-9 * std::abs(want) + 1e-300) << what;
+}
+
+
+TEST(Wamit, FilesReadBackToTheRun) {
+  TempDir dir;
+  const Synthetic c = synthetic();
+  const auto paths = write_wamit(dir / "barge", c.input, c.result);
+  ASSERT_EQ(paths.size(), 4u);
+  const double rho = 1025.0, g = 9.81;
+
+  // .1: 36 rows each for PER -1, 0 and three periods.
+  const Rows one = read_rows(dir / "barge.1");
+  ASSERT_EQ(one.size(), 5u * 36u);
+  std::map<std::tuple<double, int, int>, std::pair<double, double>> ab;
+  for (const auto& r : one) {
+    if (r[0] <= 0.0) {
+      ASSERT_EQ(r.size(), 4u) << "PER " << r[0] << " rows carry only A";
+      ab[{r[0], mode(r[1]), mode(r[2])}] = {r[3] * rho, 0.0};
+    } else {
+      ASSERT_EQ(r.size(), 5u);
+      const double omega = 2 * pi / r[0];
+      ab[{r[0], mode(r[1]), mode(r[2])}] = {r[3] * rho, r[4] * rho * omega};
+    }
+  }
+  const auto& rad = c.result.radiation[0];
+  for (std::size_t w = 0; w < 3; ++w) {
+    // The period as the file prints it, to find the row.
+    const double per = std::stod(fmt::format("{:.9E}", 2 * pi / c.input.omega[w]));
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        const auto it = ab.find({per, i, j});
+        ASSERT_NE(it, ab.end()) << "no row for period " << per << " " << i << " " << j;
+        expect_close(it->second.first, rad[w].added_mass(i, j), "A");
+        expect_close(it->second.second, rad[w].damping(i, j), "B");
+      }
+  }
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      expect_close(ab.at({-1.0, i, j}).first, rad[1].added_mass(i, j), "A at PER -1 = lowest omega");
+      expect_close(ab.at({0.0, i, j}).first, rad[0].added_mass(i, j), "A at PER 0 = highest omega");
+    }
+
+  // .3 and .4: PER BETA I Mod Pha Re Im; rebuilt from Re, Im as HydroDyn does,
+  // and Mod, Pha checked to agree with them (Pha = arg, degrees, e^{i omega t}).
+  for (const char* ext : {".3", ".4"}) {
+    const bool excitation = std::string(ext) == ".3";
+    const Rows rows = read_rows(dir / (std::string("barge") + ext));
+    ASSERT_EQ(rows.size(), 3u * 2u * 6u) << ext;
+    std::size_t n = 0;
+    for (std::size_t w = 0; w < 3; ++w)
+      for (std::size_t b = 0; b < 2; ++b)
+        for (int i = 0; i < 6; ++i, ++n) {
+          const auto& r = rows[n];
+          ASSERT_EQ(r.size(), 7u);
+          expect_close(r[0], 2 * pi / c.input.omega[w], "PER");
+          expect_close(r[1], c.input.headings[b] * 180.0 / pi, "BETA");
+          EXPECT_EQ(mode(r[2]), i);
+          const std::complex<double> x{r[5], r[6]};
+          expect_close(r[3], std::abs(x), "Mod");
+          EXPECT_NEAR(r[4], std::arg(x) * 180.0 / pi, 1e-7) << "Pha";
+          const std::complex<double> want =
+              excitation ? c.result.excitation[0][b][w].total()(i) : c.result.motion[0][b][w](i);
+          const std::complex<double> got = excitation ? x * rho * g : x;
+          EXPECT_NEAR(std::abs(got - want), 0.0, 1e-9 * std::abs(want)) << ext << " " << w << " " << b << " " << i;
+        }
+  }
+
+  // .hst
+  const Rows hst = read_rows(dir / "barge.hst");
+  ASSERT_EQ(hst.size(), 36u);
+  for (const auto& r : hst) {
+    ASSERT_EQ(r.size(), 3u);
+    expect_close(r[2] * rho * g, c.result.stiffness(mode(r[0]), mode(r[1])), "C");
+  }
+}
+
+// With L = 2 each entry divides by the power of L the manual gives it;
+// worked out here by hand, entry by entry, not with the writer's formula.
+TEST(Wamit, NondimensionalisedWithTheLength) {
+  TempDir dir;
+  const Synthetic c = synthetic();
+  write_wamit(dir / "b", c.input, c.result, 2.0);
+  const double rho = 1025.0, g = 9.81;
+  const auto& m = c.result.radiation[0][2];  // omega 0.8
+  const double per = std::stod(fmt::format("{:.9E}", 2 * pi / 0.8));
+  std::map<std::pair<int, int>, std::pair<double, double>> ab;
+  for (const auto& r : read_rows(dir / "b.1"))
+    if (std::abs(r[0] - per) < 1e-12 * per) ab[{mode(r[1]), mode(r[2])}] = {r[3], r[4]};
+  ASSERT_EQ(ab.size(), 36u);
+  expect_close(ab.at({2, 2}).first, m.added_mass(2, 2) / (rho * 8.0), "A33 / rho L^3");
+  expect_close(ab.at({2, 4}).first, m.added_mass(2, 4) / (rho * 16.0), "A35 / rho L^4");
+  expect_close(ab.at({4, 2}).first, m.added_mass(4, 2) / (rho * 16.0), "A53 / rho L^4");
+  expect_close(ab.at({3, 5}).first, m.added_mass(3, 5) / (rho * 32.0), "A46 / rho L^5");
+  expect_close(ab.at({2, 2}).second, m.damping(2, 2) / (rho * 8.0 * 0.8), "B33 / rho L^3 omega");
+  expect_close(ab.at({4, 4}).second, m.damping(4, 4) / (rho * 32.0 * 0.8), "B55 / rho L^5 omega");
+
+  const Rows three = read_rows(dir / "b.3");
+  const Rows four = read_rows(dir / "b.4");
+  // First period (omega 1.2), first heading: rows 0..5 are modes 1..6.
+  const auto& x = c.result.excitation[0][0][0].total();
+  expect_close(three[2][5], x(2).real() / (rho * g * 4.0), "Re X3 / rho g A L^2");
+  expect_close(three[4][6], x(4).imag() / (rho * g * 8.0), "Im X5 / rho g A L^3");
+  const auto& xi = c.result.motion[0][0][0];
+  expect_close(four[2][3], std::abs(xi(2)), "|xi3| / (A / L^0)");
+  expect_close(four[4][3], std::abs(xi(4)) * 2.0, "|xi5| / (A / L)");
+  expect_close(four[4][4], std::arg(xi(4)) * 180.0 / pi, "phase unchanged by L");
+
+  std::map<std::pair<int, int>, double> cbar;
+  for (const auto& r : read_rows(dir / "b.hst")) cbar[{mode(r[0]), mode(r[1])}] = r[2];
+  expect_close(cbar.at({2, 2}), c.result.stiffness(2, 2) / (rho * g * 4.0), "C33 / rho g L^2");
+  expect_close(cbar.at({2, 4}), c.result.stiffness(2, 4) / (rho * g * 8.0), "C35 / rho g L^3");
+  expect_close(cbar.at({3, 3}), c.result.stiffness(3, 3) / (rho * g * 16.0), "C44 / rho g L^4");
+}
+
+TEST(Wamit, NeedsAZeroSpeed) {
+  Synthetic c = synthetic();
+  c.input.speeds = {5.0};
+  EXPECT_THROW(wamit_files(c.input, c.result), InputError);
+  c = synthetic();
+  EXPECT_THROW(wamit_files(c.input, c.result, 0.0), InputError);
+  EXPECT_THROW(wamit_files(c.input, c.result, -1.0), InputError);
+}
+
+TEST(Wamit, ZeroSpeedNeedNotComeFirst) {
+  const Synthetic one = synthetic();
+  Synthetic c = one;
+  c.input.speeds = {3.0, 0.0};
+  // Speed 0 is index 1 and has the numbers; speed 3 differs, so writing it would show.
+  auto moving = one.result.radiation[0];
+  moving[0].added_mass(0, 0) = 1.0;
+  c.result.radiation = {moving, one.result.radiation[0]};
+  c.result.excitation = {one.result.excitation[0], one.result.excitation[0]};
+  c.result.motion = {one.result.motion[0], one.result.motion[0]};
+  EXPECT_EQ(wamit_files(c.input, c.result).added_mass_damping,
+            wamit_files(one.input, one.result).added_mass_damping);
+}
+
+TEST(Wamit, BadDirectoryFailsAndLeavesNoFile) {
+  TempDir dir;
+  const Synthetic c = synthetic();
+  EXPECT_THROW(write_wamit(dir / "missing" / "barge", c.input, c.result), InputError);
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+}  // namespace
+}  // namespace seastrip::io
