@@ -376,12 +376,13 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
   A_s.bottomRows(P - N).setZero();
   A_a.bottomRows(P - N).setZero();
   Eigen::MatrixXcd pot_s = sec.rankine_potential_[0].cast<cd>(), pot_a = sec.rankine_potential_[1].cast<cd>();
-  std::vector<WaveEndpoint> ends(sec.ends_.size());
+  const std::size_t n_ends = sec.ends_.size();
+  std::array<std::vector<WaveEndpoint>, 2> ends{std::vector<WaveEndpoint>(n_ends), std::vector<WaveEndpoint>(n_ends)};
   // e^v = e^{K (z + i y)} e^{K (zeta - i eta)}: one complex exponential per point
   // instead of one per pair (both factors have modulus <= 1).
   std::vector<cd> end_factor(sec.ends_.size());
-  std::vector<cd> v(ends.size()), exp_v(ends.size()), log_minus_v(ends.size()), h(ends.size());
-  for (std::size_t e = 0; e < ends.size(); ++e) {
+  std::vector<cd> v(n_ends), exp_v(n_ends), log_minus_v(n_ends), h(n_ends);
+  for (std::size_t e = 0; e < n_ends; ++e) {
     end_factor[e] = std::exp(K * cd(sec.ends_[e].y(), -sec.ends_[e].x()));
   }
   for (Index f = 0; f < P; ++f) {
@@ -389,13 +390,13 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
     const Point2& n = sec.normal_[static_cast<std::size_t>(f)];
     const bool body = f < N;
     const double w = body ? 0.0 : sec.lid_weight_[static_cast<std::size_t>(f - N)];
+    // Both images of the field point first (the mirror panel of j at p is panel j
+    // at the mirrored point), then one pass over the panels for both.
     for (int m = 0; m < 2; ++m) {
       const Point2 pm = m == 0 ? p : mirror(p);
-      const double sign = m == 0 ? 1.0 : -1.0;
-      const double nu_r = n.y(), nu_i = sign * n.x();
       const cd field_factor = std::exp(K * cd(pm.y(), pm.x()));
-      const cd* log_minus_w = sec.log_minus_w_.data() + static_cast<std::size_t>(2 * f + m) * ends.size();
-      for (std::size_t e = 0; e < ends.size(); ++e) {
+      const cd* log_minus_w = sec.log_minus_w_.data() + static_cast<std::size_t>(2 * f + m) * n_ends;
+      for (std::size_t e = 0; e < n_ends; ++e) {
         const Point2& q = sec.ends_[e];
         v[e] = K * cd(pm.y() + q.y(), pm.x() - q.x()) + 0.0;  // -0 -> +0, see green_function.cpp
         const cd a = end_factor[e];  // field_factor * a, without the __muldc3 branch
@@ -404,40 +405,49 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
         log_minus_v[e] = log_K + log_minus_w[e];
       }
       continued_scaled_exponential_integral_e1(v, exp_v, log_minus_v, h);
-      for (std::size_t e = 0; e < ends.size(); ++e) {
+      WaveEndpoint* out = ends[static_cast<std::size_t>(m)].data();
+      for (std::size_t e = 0; e < n_ends; ++e) {
         // Phi = H + ln(-v) (green_function.hpp); v = 0 (a field point on a panel
         // end of the waterplane) never occurs for midpoints, but is taken care of.
-        ends[e] = v[e] == cd(0.0, 0.0) ? wave_endpoint(v[e], exp_v[e]) : WaveEndpoint{h[e] + log_minus_v[e], h[e], exp_v[e]};
+        out[e] = v[e] == cd(0.0, 0.0) ? wave_endpoint(v[e], exp_v[e]) : WaveEndpoint{h[e] + log_minus_v[e], h[e], exp_v[e]};
       }
-      for (Index j = 0; j < P; ++j) {
-        const auto& pe = sec.panel_end_[static_cast<std::size_t>(j)];
-        const WaveEndpoint& ea = ends[static_cast<std::size_t>(pe[0])];
-        const WaveEndpoint& eb = ends[static_cast<std::size_t>(pe[1])];
-        if (body) {
-          // wave_panel_integral written out for what a body row needs: with
-          // 1/c = t_z + i t_y (green_function.cpp) and nu = n_z + i n_y (the field
-          // normal, mirrored), d/dn = -2 Re(dH mu) + 2 pi i Re(dE mu), mu = nu / c,
-          // and the value -2 Re(dPhi / c) / K + 2 pi i Re(dE / c) / K; real
-          // arithmetic, as std::complex products carry the __muldc3 branch.
-          const Point2& t = sec.tangent_[static_cast<std::size_t>(j)];
-          const double cr = t.y(), ci = t.x();
+    }
+    for (Index j = 0; j < P; ++j) {
+      const auto& pe = sec.panel_end_[static_cast<std::size_t>(j)];
+      const auto ia = static_cast<std::size_t>(pe[0]), ib = static_cast<std::size_t>(pe[1]);
+      if (body) {
+        // wave_panel_integral written out for what a body row needs: with
+        // 1/c = t_z + i t_y (green_function.cpp) and nu = n_z + i n_y (the field
+        // normal, mirrored), d/dn = -2 Re(dH mu) + 2 pi i Re(dE mu), mu = nu / c,
+        // and the value -2 Re(dPhi / c) / K + 2 pi i Re(dE / c) / K; real
+        // arithmetic, as std::complex products carry the __muldc3 branch.
+        const Point2& t = sec.tangent_[static_cast<std::size_t>(j)];
+        const double cr = t.y(), ci = t.x();
+        cd dn[2], value[2];
+        for (std::size_t m = 0; m < 2; ++m) {
+          const WaveEndpoint& ea = ends[m][ia];
+          const WaveEndpoint& eb = ends[m][ib];
+          const double nu_r = n.y(), nu_i = m == 0 ? n.x() : -n.x();
           const double mur = cr * nu_r - ci * nu_i, mui = cr * nu_i + ci * nu_r;
           const cd dh = eb.h - ea.h, de = eb.exp_v - ea.exp_v, dp = eb.phi - ea.phi;
-          const cd dn(-2.0 * (dh.real() * mur - dh.imag() * mui), 2.0 * pi * (de.real() * mur - de.imag() * mui));
-          const cd value(-2.0 * inv_K * (dp.real() * cr - dp.imag() * ci), 2.0 * pi * inv_K * (de.real() * cr - de.imag() * ci));
-          A_s(f, j) += dn;
-          A_a(f, j) += sign * dn;
-          pot_s(f, j) += value;
-          pot_a(f, j) += sign * value;
-        } else {
-          const GreenValue g = wave_panel_integral(ea, eb, sec.tangent_[static_cast<std::size_t>(j)], K);
-          // (d/dz - K (1 + i w)) phi = 0. Body sources satisfy the free-surface
-          // condition there exactly (and have no Rankine part on z = 0), so only
-          // -i K w G is left of them; lid sources add their own jump.
-          const cd lid = j < N ? cd(0.0, -K * w) * g.value : g.d_dz - cd(K, K * w) * g.value;
-          A_s(f, j) += lid;
-          A_a(f, j) += sign * lid;
+          dn[m] = {-2.0 * (dh.real() * mur - dh.imag() * mui), 2.0 * pi * (de.real() * mur - de.imag() * mui)};
+          value[m] = {-2.0 * inv_K * (dp.real() * cr - dp.imag() * ci), 2.0 * pi * inv_K * (de.real() * cr - de.imag() * ci)};
         }
+        A_s(f, j) += dn[0] + dn[1];
+        A_a(f, j) += dn[0] - dn[1];
+        pot_s(f, j) += value[0] + value[1];
+        pot_a(f, j) += value[0] - value[1];
+      } else {
+        // (d/dz - K (1 + i w)) phi = 0. Body sources satisfy the free-surface
+        // condition there exactly (and have no Rankine part on z = 0), so only
+        // -i K w G is left of them; lid sources add their own jump.
+        cd lid[2];
+        for (std::size_t m = 0; m < 2; ++m) {
+          const GreenValue g = wave_panel_integral(ends[m][ia], ends[m][ib], sec.tangent_[static_cast<std::size_t>(j)], K);
+          lid[m] = j < N ? cd(0.0, -K * w) * g.value : g.d_dz - cd(K, K * w) * g.value;
+        }
+        A_s(f, j) += lid[0] + lid[1];
+        A_a(f, j) += lid[0] - lid[1];
       }
     }
   }
