@@ -124,10 +124,17 @@ void e1_series_sums(const cd* z, cd* sum, std::size_t count) {
     if (l < count) degree = std::max(degree, series_degree(std::sqrt(-s[l])));
   }
   for (std::size_t l = 0; l < lanes; ++l) b1[l] = series_coefficients[static_cast<std::size_t>(degree)], b2[l] = 0.0;
-  for (auto k = static_cast<std::size_t>(degree - 1); k >= 1; --k) {
-    const double ck = series_coefficients[k];
+  // Two steps at a time with b1 and b2 trading roles, so that the recurrence
+  // needs no register moves; the odd step last.
+  auto k = static_cast<std::size_t>(degree - 1);
+  for (; k >= 2; k -= 2) {
+    const double c0 = series_coefficients[k], c1 = series_coefficients[k - 1];
+    for (std::size_t l = 0; l < lanes; ++l) b2[l] = c0 + r[l] * b1[l] + s[l] * b2[l];  // b_k
+    for (std::size_t l = 0; l < lanes; ++l) b1[l] = c1 + r[l] * b2[l] + s[l] * b1[l];  // b_{k-1}
+  }
+  if (k == 1) {
     for (std::size_t l = 0; l < lanes; ++l) {
-      const double b0 = ck + r[l] * b1[l] + s[l] * b2[l];
+      const double b0 = series_coefficients[1] + r[l] * b1[l] + s[l] * b2[l];
       b2[l] = b1[l];
       b1[l] = b0;
     }
