@@ -1,6 +1,11 @@
 // Frank close-fit: one section at 100 frequencies, the unit of work of a strip
 // theory run (cost per section-frequency = time per iteration / 100).
-// PDStrip spends ~2.7 ms per section-frequency; the target is < 0.13 ms.
+// PDStrip spends ~2.7 ms per section-frequency; the target (issue 3) is 20x less,
+// <= 0.135 ms at 32 panels. Measured on the 2-core development machine (median of 5):
+// 0.12 / 0.41 / 1.7 ms at 16 / 32 / 64 panels with the direct wave term (complex
+// log and E1 series per pair, Eigen::PartialPivLU), 0.04 / 0.12-0.13 / 0.55 ms with
+// ln(-w) precomputed per section, batched Goertzel E1 series and the split-part
+// elimination (close_fit.cpp, exponential_integral.cpp).
 
 #include <benchmark/benchmark.h>
 
