@@ -37,5 +37,6 @@ void add_section_command(CLI::App& app);
 void add_hull_command(CLI::App& app);
 void add_rao_command(CLI::App& app);  // `rao` and `coefficients`
 void add_response_command(CLI::App& app);
+void add_export_command(CLI::App& app);  // `export --format wamit`
 
 }  // namespace seastrip::cli

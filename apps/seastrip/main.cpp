@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   seastrip::cli::add_barge_command(app);
   seastrip::cli::add_rao_command(app);
   seastrip::cli::add_response_command(app);
+  seastrip::cli::add_export_command(app);
   seastrip::cli::add_hull_command(app);
   try {
     app.parse(argc, argv);

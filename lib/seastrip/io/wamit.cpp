@@ -37,11 +37,16 @@ void complex_row(std::string& out, double period, double beta_deg, int mode, std
 
 }  // namespace
 
-WamitFiles wamit_files(const SeakeepingInput& input, const SeakeepingResult& result, double length) {
+void check_wamit_export(const SeakeepingInput& input, double length) {
   if (!(length > 0.0) || !std::isfinite(length))
     throw InputError("command line", "--wamit-length", fmt::format("must be a positive length, got {}", length));
-  const std::size_t s = zero_speed_index(input);
+  zero_speed_index(input);
   if (input.omega.empty()) throw InputError("case", "analysis.omega", "no frequencies to write");
+}
+
+WamitFiles wamit_files(const SeakeepingInput& input, const SeakeepingResult& result, double length) {
+  check_wamit_export(input, length);
+  const std::size_t s = zero_speed_index(input);
   const double rho = input.environment.rho, g = input.environment.g, L = length;
   const auto& radiation = result.radiation.at(s);
   WamitFiles f;

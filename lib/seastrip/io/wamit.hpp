@@ -41,6 +41,10 @@ struct WamitFiles {
   std::string stiffness;           // .hst
 };
 
+// Throws InputError when the run cannot go to WAMIT files: no zero speed, no
+// frequency, or a length that is not positive. Lets a caller fail before a run.
+void check_wamit_export(const SeakeepingInput& input, double length);
+
 // The texts of the files. `length` is WAMIT's ULEN (> 0). Throws InputError
 // when the run has no zero speed or the length is not positive.
 WamitFiles wamit_files(const SeakeepingInput& input, const SeakeepingResult& result, double length = 1.0);
