@@ -7,6 +7,7 @@
 #include <complex>
 #include <numbers>
 
+#include "round_barge.hpp"
 #include "seastrip/barge/barge.hpp"
 #include "seastrip/core/error.hpp"
 
@@ -15,17 +16,8 @@ namespace {
 
 using std::numbers::pi;
 
-Environment round_environment() { return Environment{1000.0, 10.0}; }
-
-BargeParticulars round_barge() {
-  BargeParticulars p;
-  p.length = 100.0;
-  p.breadth = 20.0;
-  p.draft = 5.0;
-  p.kg = 6.0;
-  p.roll_gyration = 7.0;
-  return p;
-}
+using test::round_barge;
+using test::round_environment;
 
 Barge half_circle_barge() {
   BargeOptions o;

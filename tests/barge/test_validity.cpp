@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "round_barge.hpp"
 #include "seastrip/barge/barge.hpp"
 
 namespace seastrip {
@@ -12,15 +13,8 @@ namespace {
 
 using std::numbers::pi;
 
-BargeParticulars round_barge() {
-  BargeParticulars p;
-  p.length = 100.0;
-  p.breadth = 20.0;
-  p.draft = 5.0;
-  p.kg = 6.0;
-  p.roll_gyration = 7.0;
-  return p;
-}
+using test::round_barge;
+using test::round_environment;
 
 BargeResponse respond(const BargeParticulars& p, const Environment& env, RegularWave w,
                       double heave_zeta = 0.1) {
