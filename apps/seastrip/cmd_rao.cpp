@@ -19,17 +19,7 @@ namespace {
 
 constexpr double deg = 180.0 / std::numbers::pi;
 
-struct Run {
-  io::PreparedCase pc;
-  SeakeepingResult result;
-};
-
-Run run(const std::string& case_path) {
-  io::PreparedCase pc = io::prepare_case(io::read_case_file(case_path));
-  const auto model = make_section_model(pc.case_file.analysis.method);
-  SeakeepingResult result = run_seakeeping(io::seakeeping_input(pc), *model);
-  return {std::move(pc), std::move(result)};
-}
+using Run = CaseRun;
 
 std::string natural_modes_text(const SeakeepingResult& r) {
   io::TextTable t({"mode", "natural period [s]", "omega_n [rad/s]", "added / own inertia", "damping ratio"});
@@ -218,7 +208,7 @@ void add_rao_command(CLI::App& app) {
     cmd->add_option("--plot", opt->plot, "Draw RAO amplitude and phase per motion and heading into this SVG");
     add_output_options(*cmd, opt->output, true);
     cmd->callback([opt] {
-      const Run r = run(opt->case_path);
+      const Run r = run_case(opt->case_path);
       warn(r.pc.warnings);
       warn(r.result.warnings);
       if (!opt->plot.empty()) io::write_file_atomically(opt->plot, rao_svg(r));
@@ -235,7 +225,7 @@ void add_rao_command(CLI::App& app) {
     cmd->add_option("case", opt->case_path, "Case file (YAML)")->required();
     add_output_options(*cmd, opt->output);
     cmd->callback([opt] {
-      const Run r = run(opt->case_path);
+      const Run r = run_case(opt->case_path);
       warn(r.pc.warnings);
       warn(r.result.warnings);
       emit(opt->output, opt->output.format == Format::json ? to_text(io::coefficients_json(r.pc, r.result))

@@ -42,10 +42,10 @@ void add_response_command(CLI::App& app) {
   add_output_options(*cmd, opt->output);
 
   cmd->callback([opt] {
-    const io::PreparedCase pc = io::prepare_case(io::read_case_file(opt->case_path));
-    const auto model = make_section_model(pc.case_file.analysis.method);
-    const SeakeepingInput input = io::seakeeping_input(pc);
-    const SeakeepingResult run = run_seakeeping(input, *model);
+    const CaseRun case_run = run_case(opt->case_path);
+    const io::PreparedCase& pc = case_run.pc;
+    const SeakeepingInput& input = case_run.input;
+    const SeakeepingResult& run = case_run.result;
     SeaState sea;
     sea.spectrum = opt->spectrum == "pm" ? WaveSpectrum(PiersonMoskowitz{opt->hs, opt->tp})
                                          : WaveSpectrum(Jonswap(opt->hs, opt->tp, opt->gamma));

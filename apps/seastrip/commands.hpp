@@ -6,6 +6,9 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+
+#include "seastrip/io/hull_files.hpp"
+#include "seastrip/motion/seakeeping.hpp"
 #include <string>
 #include <vector>
 
@@ -29,6 +32,15 @@ std::string to_text(const nlohmann::json& json);  // pretty JSON, 2-space indent
 
 // Warnings from the library go to stderr, one line each, prefixed "warning: ".
 void warn(const std::vector<std::string>& warnings);
+
+// A case read, prepared and run through strip theory with its own method:
+// what `coefficients`, `rao` and `response` share.
+struct CaseRun {
+  io::PreparedCase pc;
+  SeakeepingInput input;
+  SeakeepingResult result;
+};
+CaseRun run_case(const std::string& case_path);
 
 void add_hydrostatics_command(CLI::App& app);
 void add_sections_command(CLI::App& app);

@@ -4,6 +4,8 @@
 
 #include "commands.hpp"
 #include "seastrip/io/atomic_file.hpp"
+#include "seastrip/io/json.hpp"
+#include "seastrip/section/section_model.hpp"
 
 namespace seastrip::cli {
 
@@ -29,6 +31,15 @@ std::string to_text(const nlohmann::json& json) { return json.dump(2) + "\n"; }
 
 void warn(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "warning: " << w << '\n';
+}
+
+CaseRun run_case(const std::string& case_path) {
+  CaseRun run;
+  run.pc = io::prepare_case(io::read_case_file(case_path));
+  run.input = io::seakeeping_input(run.pc);
+  const auto model = make_section_model(run.pc.case_file.analysis.method);
+  run.result = run_seakeeping(run.input, *model);
+  return run;
 }
 
 }  // namespace seastrip::cli
