@@ -1,1 +1,1 @@
-seastrip_test(test_motion SOURCES test_response.cpp LINK seastrip_motion)
+seastrip_test(test_motion SOURCES test_motions.cpp test_response.cpp LINK seastrip_motion)
