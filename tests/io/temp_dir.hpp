@@ -9,6 +9,10 @@
 #include <stdexcept>
 #include <string>
 
+#include <gtest/gtest.h>
+
+#include "seastrip/core/error.hpp"
+
 namespace seastrip::testing {
 
 class TempDir {
@@ -46,6 +50,18 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Runs `parse` and returns the InputError it must throw (a failure if it throws none).
+template <class F>
+InputError expect_input_error(F parse) {
+  try {
+    parse();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError";
+  return InputError("", "", "");
 }
 
 }  // namespace seastrip::testing

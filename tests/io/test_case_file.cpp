@@ -22,16 +22,7 @@ using testing::TempDir;
 
 constexpr const char* minimal = "hull: {mesh: box.stl}\nloading: {draft: 5.0, kg: 5.0}\n";
 
-template <class F>
-InputError expect_input_error(F parse) {
-  try {
-    parse();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError";
-  return InputError("", "", "");
-}
+using testing::expect_input_error;
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 

@@ -12,17 +12,7 @@
 namespace seastrip::io {
 namespace {
 
-// Runs `parse` and returns the InputError it must throw.
-template <class F>
-InputError expect_input_error(F parse) {
-  try {
-    parse();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError";
-  return InputError("", "", "");
-}
+using testing::expect_input_error;
 
 void expect_point(const Point2& p, double y, double z) {
   EXPECT_DOUBLE_EQ(p.x(), y);
