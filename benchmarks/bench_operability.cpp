@@ -8,9 +8,9 @@
 
 #include <string>
 
-#include "seastrip/io/case_file.hpp"
-#include "seastrip/io/hull_files.hpp"
-#include "seastrip/io/json.hpp"
+#include "seastrip/workflow/case_file.hpp"
+#include "seastrip/workflow/prepared_case.hpp"
+#include "seastrip/presentation/json.hpp"
 #include "seastrip/io/scatter_file.hpp"
 #include "seastrip/operability/operability.hpp"
 #include "seastrip/section/section_model.hpp"
@@ -22,14 +22,14 @@ using namespace seastrip;
 const std::string barge_dir = std::string(SEASTRIP_SOURCE_DIR) + "/hulls/north-sea-barge/";
 
 struct BargeRun {
-  io::CaseFile case_file;
+  workflow::CaseFile case_file;
   SeakeepingInput input;
   SeakeepingResult result;
   ScatterDiagram scatter;
   explicit BargeRun(ViscousRollDamping viscous) {
-    io::PreparedCase pc = io::prepare_case(io::read_case_file(barge_dir + "north-sea-barge.yaml"));
+    workflow::PreparedCase pc = workflow::prepare_case(workflow::read_case_file(barge_dir + "north-sea-barge.yaml"));
     case_file = pc.case_file;
-    input = io::seakeeping_input(pc);
+    input = workflow::seakeeping_input(pc);
     if (viscous != ViscousRollDamping::none) {
       input.roll_damping.critical_fraction = 0.0;
       input.roll_damping.viscous = viscous;

@@ -1,2 +1,2 @@
-seastrip_benchmark(bench_operability SOURCES bench_operability.cpp LINK seastrip_io)
+seastrip_benchmark(bench_operability SOURCES bench_operability.cpp LINK seastrip_presentation)
 target_compile_definitions(bench_operability PRIVATE SEASTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

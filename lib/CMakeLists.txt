@@ -1,8 +1,9 @@
-# One static library per module (DESIGN.md "Layout"), linked in layer order
-# core < wave < geometry < section < strip < motion, barge on core and wave
-# only, operability (sea-state criteria over motion) above motion, io on top.
-# A module can only include what it links, so the layering
-# rule is enforced by the build, and each module builds and tests on its own.
+# One static library per module (docs/design.md), linked in layer order
+# core < wave < geometry < section < strip < motion < operability, barge on
+# core and wave only, then io (file formats), workflow (the case jobs) and
+# presentation (text, JSON, SVG, HTML) on top. A module links only the layers
+# below it, so the layering is enforced by the build (and the include graph by
+# tests/layers), and each module builds and tests on its own.
 
 function(seastrip_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
@@ -13,7 +14,7 @@ function(seastrip_module name)
   set_target_properties(seastrip_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-set(SEASTRIP_MODULES core wave geometry section strip motion operability barge io)
+set(SEASTRIP_MODULES core wave geometry section strip motion operability barge io workflow presentation)
 add_library(seastrip INTERFACE)
 add_library(seastrip::seastrip ALIAS seastrip)
 foreach(module ${SEASTRIP_MODULES})

@@ -19,11 +19,12 @@
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/geometry/parametric.hpp"
 #include "seastrip/geometry/slicer.hpp"
-#include "seastrip/io/atomic_file.hpp"
-#include "seastrip/io/barge_comparison.hpp"
-#include "seastrip/io/hull_files.hpp"
-#include "seastrip/io/svg.hpp"
-#include "seastrip/io/text_table.hpp"
+#include "seastrip/io/staged_files.hpp"
+#include "seastrip/presentation/barge.hpp"
+#include "seastrip/workflow/barge.hpp"
+#include "seastrip/workflow/prepared_case.hpp"
+#include "seastrip/presentation/svg.hpp"
+#include "seastrip/presentation/text_table.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 #include "seastrip/section/half_circle.hpp"
 #include "seastrip/section/lewis.hpp"
@@ -356,7 +357,7 @@ std::vector<Column> sweep_columns(bool with_wave) {
 // form's roll damping ratio as extra linear roll damping; in heave they have
 // their own radiation damping, the closed form its --heave-damping-ratio.
 nlohmann::json compare_with_strips(const BargeCommandOptions& o) {
-  io::BargeComparisonInput in;
+  workflow::BargeComparisonInput in;
   in.particulars.length = o.length;
   in.particulars.breadth = o.breadth;
   in.particulars.draft = o.draft;
@@ -368,12 +369,12 @@ nlohmann::json compare_with_strips(const BargeCommandOptions& o) {
   in.environment.g = o.g;
   in.heave_damping_ratio = std::isnan(o.damping_ratio) ? o.heave_damping_ratio : o.damping_ratio;
   in.roll_damping_ratio = std::isnan(o.damping_ratio) ? o.roll_damping_ratio : o.damping_ratio;
-  return io::barge_comparison_json(io::compare_barge_with_strips(in));
+  return presentation::barge_comparison_json(workflow::compare_barge_with_strips(in));
 }
 
 std::string compare_text(const nlohmann::json& c) {
   const auto& m = c["methods"];
-  io::TextTable t({"quantity", "closed form", "halfcircle", "lewis", "closefit"});
+  presentation::TextTable t({"quantity", "closed form", "halfcircle", "lewis", "closefit"});
   auto row = [&](const std::string& label, auto get, double scale, const char* f) {
     std::vector<std::string> cells{label};
     const double ref = get(m["closed_form"]) * scale;
@@ -410,7 +411,7 @@ std::string compare_text(const nlohmann::json& c) {
 // bounding box within 0.1%, and it floats without trim). Dimensions given on
 // the command line as well win over the case's.
 void take_case(BargeCommandOptions& o) {
-  const io::CaseBox box = io::box_of_case(io::prepare_case(io::read_case_file(o.case_path)));
+  const workflow::CaseBox box = workflow::box_of_case(workflow::prepare_case(workflow::read_case_file(o.case_path)));
   auto set = [](double& target, double value) {
     if (std::isnan(target)) target = value;
   };
@@ -471,7 +472,7 @@ void run(const BargeCommandOptions& given) {
   if (!o.plot.empty()) {
     // Natural periods and, with a wave, the amplitudes against the swept parameter.
     auto series = [&](const char* label, const char* dof, const char* key, double scale) {
-      io::PlotSeries ser;
+      presentation::PlotSeries ser;
       ser.label = label;
       ser.x = sweep.values;
       for (const auto& row : rows) {
@@ -480,7 +481,7 @@ void run(const BargeCommandOptions& given) {
       }
       return ser;
     };
-    std::vector<io::PlotPanel> panels{{"natural periods", sweep.name, "s",
+    std::vector<presentation::PlotPanel> panels{{"natural periods", sweep.name, "s",
                                        {series("heave", "heave", "natural_period", 1.0),
                                         series("roll", "roll", "natural_period", 1.0)},
                                        true}};
@@ -488,7 +489,7 @@ void run(const BargeCommandOptions& given) {
       panels.push_back({"heave amplitude", sweep.name, "m", {series("heave", "heave", "amplitude", 1.0)}, true});
       panels.push_back({"roll amplitude", sweep.name, "deg", {series("roll", "roll", "amplitude", 1.0 / kDeg)}, true});
     }
-    io::write_file_atomically(o.plot, io::plot_svg(panels, static_cast<int>(panels.size()),
+    io::write_file_atomically(o.plot, presentation::plot_svg(panels, static_cast<int>(panels.size()),
                                                    fmt::format("barge closed forms: sweep of {}", sweep.name)));
   }
   if (o.output.format == Format::json) {

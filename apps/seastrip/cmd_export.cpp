@@ -9,8 +9,9 @@
 
 #include "commands.hpp"
 #include "seastrip/io/database.hpp"
-#include "seastrip/io/hull_files.hpp"
-#include "seastrip/io/json.hpp"
+#include "seastrip/io/staged_files.hpp"
+#include "seastrip/workflow/run.hpp"
+#include "seastrip/presentation/json.hpp"
 #include "seastrip/io/mesh_formats.hpp"
 #include "seastrip/io/netcdf.hpp"
 #include "seastrip/io/pdstrip_input.hpp"
@@ -52,7 +53,7 @@ void add_export_command(CLI::App& app) {
       ->transform(CLI::CheckedTransformer(parts, CLI::ignore_case))
       ->default_str("wetted");
   cmd->callback([opt] {
-    const io::PreparedCase pc = io::prepare_case(io::read_case_file(opt->case_path));
+    workflow::PreparedCase pc = workflow::prepare_case(workflow::read_case_file(opt->case_path));
     warn(pc.warnings);
     auto report = [](const std::vector<std::filesystem::path>& paths) {
       for (const auto& p : paths) std::cout << "wrote " << p.string() << '\n';
@@ -76,7 +77,7 @@ void add_export_command(CLI::App& app) {
       return;
     }
 
-    const SeakeepingInput input = io::seakeeping_input(pc);
+    const SeakeepingInput input = workflow::seakeeping_input(pc);
     // Everything that can be checked is checked before the run, so a bad path
     // or a case without speed 0 fails at once rather than after minutes.
     switch (opt->format) {
@@ -92,7 +93,7 @@ void add_export_command(CLI::App& app) {
         if (!std::filesystem::is_directory(opt->path, ec))
           throw InputError(opt->path, "", "pdstrip export writes pdstrip.inp and pdstrip.off into a directory, and this is not one");
         io::check_output_path(std::filesystem::path(opt->path) / "pdstrip.inp");
-        const auto paths = io::write_pdstrip(opt->path, pc, input);
+        const auto paths = io::write_pdstrip(opt->path, input, {pc.case_file.name, pc.case_file.path.string(), pc.floating.z_keel});
         report(paths);
         std::cout << "run PDStrip in that directory; sections are the strips seastrip used (wetted port halves, z up "
                      "from the keel)\n";
@@ -111,12 +112,11 @@ void add_export_command(CLI::App& app) {
         break;
     }
 
-    const auto model = make_section_model(pc.case_file.analysis.method);
-    const SeakeepingResult result = run_seakeeping(input, *model);
-    warn(result.warnings);
+    const workflow::CaseRun run = workflow::run_prepared_case(std::move(pc));
+    warn(run.result.warnings);
     // Sectional coefficients cost one more section solve per strip and
     // frequency; only the netCDF file carries them.
-    const io::HydroDatabase db = io::make_database(pc, input, result, *model, opt->format == ExportFormat::netcdf);
+    const io::HydroDatabase db = workflow::hydro_database(run, opt->format == ExportFormat::netcdf);
     switch (opt->format) {
       case ExportFormat::wamit:
         report(io::write_wamit(opt->path, db, opt->wamit_length));

@@ -7,8 +7,9 @@
 #include "commands.hpp"
 #include "seastrip/core/error.hpp"
 #include "seastrip/geometry/parametric.hpp"
-#include "seastrip/io/atomic_file.hpp"
-#include "seastrip/io/hull_files.hpp"
+#include "seastrip/io/staged_files.hpp"
+#include "seastrip/io/mesh_files.hpp"
+#include "seastrip/io/offset_files.hpp"
 
 namespace seastrip::cli {
 

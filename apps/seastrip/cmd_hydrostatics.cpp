@@ -5,12 +5,12 @@
 #include <numbers>
 
 #include "commands.hpp"
-#include "seastrip/io/hull_files.hpp"
-#include "seastrip/io/json.hpp"
-#include "seastrip/io/report.hpp"
-#include "seastrip/io/svg.hpp"
-#include "seastrip/io/text_table.hpp"
-#include "seastrip/io/atomic_file.hpp"
+#include "seastrip/workflow/prepared_case.hpp"
+#include "seastrip/presentation/json.hpp"
+#include "seastrip/presentation/report.hpp"
+#include "seastrip/presentation/svg.hpp"
+#include "seastrip/presentation/text_table.hpp"
+#include "seastrip/io/staged_files.hpp"
 
 namespace seastrip::cli {
 namespace {
@@ -18,7 +18,7 @@ namespace {
 // Prints -0 as 0.
 double clean(double v, double negligible) { return std::abs(v) <= negligible ? 0.0 : v; }
 
-std::string hydrostatics_text(const io::PreparedCase& pc) {
+std::string hydrostatics_text(const workflow::PreparedCase& pc) {
   const Hydrostatics& m = pc.from_mesh;
   std::string out = fmt::format(
       "{}: hydrostatics at draft {:.4g} m, trim {:.3g} deg\n"
@@ -26,8 +26,8 @@ std::string hydrostatics_text(const io::PreparedCase& pc) {
       pc.case_file.name, pc.case_file.loading.draft, pc.case_file.loading.trim * 180.0 / std::numbers::pi, pc.hull.source,
       pc.hull.mesh.triangle_count(), pc.hull.report.closed() ? "closed" : "open above the waterline",
       pc.floating.length_overall, pc.floating.breadth_overall, pc.floating.depth);
-  const double length_scale = io::negligible_length(pc), stiffness_scale = io::negligible_stiffness(pc);
-  const io::TextTable t = io::hydrostatics_table(pc);
+  const double length_scale = presentation::negligible_length(pc), stiffness_scale = presentation::negligible_stiffness(pc);
+  const presentation::TextTable t = presentation::hydrostatics_table(pc);
   out += t.str();
   out += fmt::format("\nG at x = {:.4g}, y = {:.4g}, z = {:.4g} m (body frame: origin on the waterline at mid-length)\n",
                      clean(m.centre_of_gravity.x(), length_scale), m.centre_of_gravity.y(), m.centre_of_gravity.z());
@@ -39,8 +39,8 @@ std::string hydrostatics_text(const io::PreparedCase& pc) {
   return out;
 }
 
-std::string sections_text(const io::PreparedCase& pc) {
-  io::TextTable t({"strip", "x [m]", "dx [m]", "B [m]", "T [m]", "A [m2]", "sigma", "B/T", "contours", "symmetric"});
+std::string sections_text(const workflow::PreparedCase& pc) {
+  presentation::TextTable t({"strip", "x [m]", "dx [m]", "B [m]", "T [m]", "A [m2]", "sigma", "B/T", "contours", "symmetric"});
   int i = 0;
   for (const Strip& s : pc.strips) {
     const Section& c = s.section;
@@ -53,8 +53,8 @@ std::string sections_text(const io::PreparedCase& pc) {
   return fmt::format("{}: {} strips over the immersed length\n\n", pc.case_file.name, pc.strips.size()) + t.str();
 }
 
-std::string sections_csv(const io::PreparedCase& pc) {
-  io::TextTable t({"x", "dx", "waterline_breadth", "draft", "area", "area_coefficient", "centroid_y", "centroid_z",
+std::string sections_csv(const workflow::PreparedCase& pc) {
+  presentation::TextTable t({"x", "dx", "waterline_breadth", "draft", "area", "area_coefficient", "centroid_y", "centroid_z",
                    "contours", "symmetric"});
   for (const Strip& s : pc.strips) {
     const Section& c = s.section;
@@ -78,9 +78,9 @@ void add_hydrostatics_command(CLI::App& app) {
   cmd->add_option("case", opt->case_path, "Case file (YAML)")->required();
   add_output_options(*cmd, opt->output);
   cmd->callback([opt] {
-    const io::PreparedCase pc = io::prepare_case(io::read_case_file(opt->case_path));
+    const workflow::PreparedCase pc = workflow::prepare_case(workflow::read_case_file(opt->case_path));
     warn(pc.warnings);
-    emit(opt->output, opt->output.format == Format::json ? to_text(io::hydrostatics_json(pc)) : hydrostatics_text(pc));
+    emit(opt->output, opt->output.format == Format::json ? to_text(presentation::hydrostatics_json(pc)) : hydrostatics_text(pc));
   });
 }
 
@@ -96,16 +96,16 @@ void add_sections_command(CLI::App& app) {
   cmd->add_option("--plot", opt->plot, "Draw the body plan into this SVG file");
   add_output_options(*cmd, opt->output, true);
   cmd->callback([opt] {
-    const io::PreparedCase pc = io::prepare_case(io::read_case_file(opt->case_path));
+    const workflow::PreparedCase pc = workflow::prepare_case(workflow::read_case_file(opt->case_path));
     warn(pc.warnings);
     if (!opt->plot.empty()) {
       const MeshSlicer slicer(pc.floating.mesh);
-      std::vector<io::BodyPlanStation> stations;
+      std::vector<presentation::BodyPlanStation> stations;
       for (const Strip& s : pc.strips) stations.push_back({s.x, slicer.cut_loops(s.x)});
-      io::write_file_atomically(opt->plot, io::body_plan_svg(stations, pc.case_file.name + ": body plan"));
+      io::write_file_atomically(opt->plot, presentation::body_plan_svg(stations, pc.case_file.name + ": body plan"));
     }
     switch (opt->output.format) {
-      case Format::json: emit(opt->output, to_text(io::sections_json(pc))); break;
+      case Format::json: emit(opt->output, to_text(presentation::sections_json(pc))); break;
       case Format::csv: emit(opt->output, sections_csv(pc)); break;
       case Format::text: emit(opt->output, sections_text(pc)); break;
     }

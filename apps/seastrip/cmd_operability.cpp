@@ -9,12 +9,12 @@
 
 #include "commands.hpp"
 #include "seastrip/core/error.hpp"
-#include "seastrip/io/atomic_file.hpp"
-#include "seastrip/io/case_file.hpp"
-#include "seastrip/io/report.hpp"
+#include "seastrip/io/staged_files.hpp"
+#include "seastrip/workflow/case_file.hpp"
+#include "seastrip/presentation/report.hpp"
 #include "seastrip/io/scatter_file.hpp"
-#include "seastrip/io/svg.hpp"
-#include "seastrip/io/text_table.hpp"
+#include "seastrip/presentation/svg.hpp"
+#include "seastrip/presentation/text_table.hpp"
 #include "seastrip/operability/operability.hpp"
 
 namespace seastrip::cli {
@@ -53,7 +53,7 @@ void add_operability_command(CLI::App& app) {
 
   cmd->callback([opt] {
     // Everything that can be wrong with the input is checked before the run.
-    const io::CaseFile probe = io::read_case_file(opt->case_path);
+    const workflow::CaseFile probe = workflow::read_case_file(opt->case_path);
     if (!probe.operability)
       throw InputError(opt->case_path, "operability",
                        "missing: give an 'operability:' block with 'criteria' (and 'scatter' or --scatter)");
@@ -65,7 +65,7 @@ void add_operability_command(CLI::App& app) {
     const ScatterDiagram scatter = io::read_scatter_file(scatter_path);
 
     const CaseRun case_run = run_case(opt->case_path);
-    const auto& c = case_run.pc.case_file;
+    const auto& c = case_run.prepared.case_file;
     const OperabilityOptions& options = c.operability->options;
     // Viscous roll damping depends on the sea state: each sea state is then run with
     // the damping linearised for it (its RMS roll velocity); otherwise one run per Tp, scaled.
@@ -73,7 +73,7 @@ void add_operability_command(CLI::App& app) {
     const CaseOperability evaluated = evaluate_case_operability(case_run.input, case_run.result, scatter, options);
     const OperabilityResult& op = evaluated.result;
     const auto& cargo = evaluated.cargo;
-    warn(case_run.pc.warnings);
+    warn(case_run.prepared.warnings);
     warn(case_run.result.warnings);
     warn(op.warnings);
 
@@ -85,22 +85,22 @@ void add_operability_command(CLI::App& app) {
     auto period_label = [&](std::size_t j) {
       return in_tz ? fmt::format("Tz {:g}", op.tz[j]) : fmt::format("Tp {:g}", op.tp[j]);
     };
-    const std::string sea_text = io::operability_sea_text(options, viscous);
+    const std::string sea_text = presentation::operability_sea_text(options, viscous);
 
     if (!opt->plot.empty())
       io::write_file_atomically(
-          opt->plot, io::polar_plot_svg(io::operability_polar_plot(
+          opt->plot, presentation::polar_plot_svg(presentation::operability_polar_plot(
                          op, scatter,
-                         opt->plot_quantity == "percentage" ? io::OperabilityPlot::percentage
-                                                            : io::OperabilityPlot::limiting_hs,
+                         opt->plot_quantity == "percentage" ? presentation::OperabilityPlot::percentage
+                                                            : presentation::OperabilityPlot::limiting_hs,
                          c.name)));
 
     if (opt->output.format == Format::json) {
       nlohmann::json criteria = nlohmann::json::array();
       for (const auto& k : options.criteria)
         criteria.push_back({{"name", k.name},
-                            {"quantity", io::criterion_quantity_name(k.quantity)},
-                            {"statistic", io::criterion_statistic_name(k.statistic)},
+                            {"quantity", presentation::criterion_quantity_name(k.quantity)},
+                            {"statistic", presentation::criterion_statistic_name(k.statistic)},
                             {"dof", k.dof},
                             {"point", k.point},
                             {"axis", k.axis},
@@ -168,13 +168,13 @@ void add_operability_command(CLI::App& app) {
     out += "criteria (each must hold; the relative motion is to the incident wave only):\n";
     for (std::size_t k = 0; k < options.criteria.size(); ++k) {
       const auto& cr = options.criteria[k];
-      out += fmt::format("  C{} {}\n", k + 1, io::criterion_text(cr));
+      out += fmt::format("  C{} {}\n", k + 1, presentation::criterion_text(cr));
     }
-    out += "\npercentage of time operable\n" + io::operability_table(op).str();
+    out += "\npercentage of time operable\n" + presentation::operability_table(op).str();
 
     std::vector<std::string> header{"speed", "heading"};
     for (std::size_t j = 0; j < op.tp.size(); ++j) header.push_back(period_label(j));
-    io::TextTable overall(header);
+    presentation::TextTable overall(header);
     for (const auto& h : op.cases) {
       std::vector<std::string> row{fmt::format("{:g}", h.speed), fmt::format("{:g}", h.heading * deg)};
       for (std::size_t j = 0; j < op.tp.size(); ++j) {
@@ -188,7 +188,7 @@ void add_operability_command(CLI::App& app) {
                        in_tz ? "Tz" : "Tp", hs_max) +
            overall.str();
     for (std::size_t k = 0; k < options.criteria.size(); ++k) {
-      io::TextTable t(header);
+      presentation::TextTable t(header);
       for (const auto& h : op.cases) {
         std::vector<std::string> row{fmt::format("{:g}", h.speed), fmt::format("{:g}", h.heading * deg)};
         for (double v : h.limiting_hs[k]) row.push_back(hs_cell(v, hs_max));
@@ -201,7 +201,7 @@ void add_operability_command(CLI::App& app) {
              "accelerations\n(ship axes, gravity component of roll and pitch included; vertical with g), worst "
              "operable sea state per heading\n(DNV-ST-N001 (2016) / GL Noble Denton 0030/ND: design accelerations "
              "from a motion response analysis)\n";
-      io::TextTable t({"speed", "heading", "point", "longitudinal", "transverse", "vertical down", "vertical up",
+      presentation::TextTable t({"speed", "heading", "point", "longitudinal", "transverse", "vertical down", "vertical up",
                        "at Hs [m]", "Tp [s]"});
       for (std::size_t k = 0; k < op.cases.size(); ++k) {
         const HeadingOperability& h = op.cases[k];

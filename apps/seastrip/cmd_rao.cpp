@@ -7,12 +7,12 @@
 
 #include "commands.hpp"
 #include "seastrip/core/dof.hpp"
-#include "seastrip/io/hull_files.hpp"
-#include "seastrip/io/atomic_file.hpp"
-#include "seastrip/io/json.hpp"
-#include "seastrip/io/report.hpp"
-#include "seastrip/io/svg.hpp"
-#include "seastrip/io/text_table.hpp"
+#include "seastrip/workflow/prepared_case.hpp"
+#include "seastrip/io/staged_files.hpp"
+#include "seastrip/presentation/json.hpp"
+#include "seastrip/presentation/report.hpp"
+#include "seastrip/presentation/svg.hpp"
+#include "seastrip/presentation/text_table.hpp"
 #include "seastrip/section/section_model.hpp"
 
 namespace seastrip::cli {
@@ -22,13 +22,13 @@ constexpr double deg = 180.0 / std::numbers::pi;
 
 using Run = CaseRun;
 
-std::string natural_modes_text(const SeakeepingResult& r) { return io::natural_modes_table(r).str(); }
+std::string natural_modes_text(const SeakeepingResult& r) { return presentation::natural_modes_table(r).str(); }
 
 // The regular-wave linearisation of the viscous roll damping, per speed and
 // heading at the frequency of the largest roll, with its components as
 // fractions of critical.
 std::string roll_linearisation_text(const Run& run) {
-  const auto& c = run.pc.case_file;
+  const auto& c = run.prepared.case_file;
   const auto& r = run.result;
   if (r.roll_linearisation.empty()) return {};
   const double critical = critical_roll_damping(r.roll, r.mass, r.stiffness);
@@ -36,7 +36,7 @@ std::string roll_linearisation_text(const Run& run) {
       "viscous roll damping ({}), linearised for a regular wave of amplitude {:g} m; at the largest roll:\n",
       c.analysis.roll_damping.viscous == ViscousRollDamping::ikeda ? "Ikeda components" : "Kawahara et al. 2009",
       c.analysis.roll_damping.wave_amplitude);
-  io::TextTable t({"speed", "heading", "omega", "roll [deg]", "damping ratio", "friction", "eddy", "lift",
+  presentation::TextTable t({"speed", "heading", "omega", "roll [deg]", "damping ratio", "friction", "eddy", "lift",
                    "bilge keel N", "bilge keel H", "iterations", "converged"});
   for (std::size_t s = 0; s < r.roll_linearisation.size(); ++s)
     for (std::size_t b = 0; b < r.roll_linearisation[s].size(); ++b) {
@@ -60,10 +60,10 @@ std::string roll_linearisation_text(const Run& run) {
 }
 
 std::string rao_text(const Run& run) {
-  const auto& c = run.pc.case_file;
+  const auto& c = run.prepared.case_file;
   const auto& r = run.result;
   std::string out = fmt::format("{}: RAOs by strip theory, {} strips, {} sections; about G, per unit wave amplitude\n",
-                                c.name, run.pc.strips.size(), c.analysis.method);
+                                c.name, run.prepared.strips.size(), c.analysis.method);
   out += "surge is strip theory's estimate (Froude-Krylov with 5% added mass), not a strip result\n\n";
   out += natural_modes_text(r);
   if (r.extra_damping(3, 3) > 0.0)
@@ -79,7 +79,7 @@ std::string rao_text(const Run& run) {
         header.push_back(std::string(n));
         header.push_back("phase");
       }
-      io::TextTable t(header);
+      presentation::TextTable t(header);
       for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
         const double omega = c.analysis.omega[w];
         std::vector<std::string> row{fmt::format("{:.4f}", omega), fmt::format("{:.2f}", 2 * std::numbers::pi / omega),
@@ -105,7 +105,7 @@ std::string rao_text(const Run& run) {
     // Per point the largest acceleration a lashing feels (a - g in ship axes,
     // per metre of wave amplitude) over the frequencies, and where it occurs.
     out += "\npoints: peak felt acceleration per unit wave amplitude [m/s^2 per m] (longitudinal, transverse, vertical) and its period\n";
-    io::TextTable t({"point", "speed", "heading", "a_x", "T [s]", "a_y", "T [s]", "a_z", "T [s]"});
+    presentation::TextTable t({"point", "speed", "heading", "a_x", "T [s]", "a_y", "T [s]", "a_z", "T [s]"});
     for (std::size_t p = 0; p < c.points.size(); ++p)
       for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s)
         for (std::size_t b = 0; b < c.analysis.headings_deg.size(); ++b) {
@@ -131,7 +131,7 @@ std::string rao_text(const Run& run) {
 }
 
 std::string rao_csv(const Run& run) {
-  const auto& c = run.pc.case_file;
+  const auto& c = run.prepared.case_file;
   std::vector<std::string> header{"speed", "heading_deg", "omega", "omega_e"};
   for (auto n : kDofNames) {
     header.push_back(std::string(n) + "_amplitude");
@@ -146,7 +146,7 @@ std::string rao_csv(const Run& run) {
       for (const char* axis : {"x", "y", "z"}) header.push_back(fmt::format("{}_{}_{}", point.name, q, axis));
     header.push_back(fmt::format("{}_relative_motion", point.name));
   }
-  io::TextTable t(header);
+  presentation::TextTable t(header);
   for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s)
     for (std::size_t b = 0; b < c.analysis.headings_deg.size(); ++b)
       for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
@@ -168,14 +168,14 @@ std::string rao_csv(const Run& run) {
 }
 
 std::string coefficients_text(const Run& run) {
-  const auto& c = run.pc.case_file;
+  const auto& c = run.prepared.case_file;
   const auto& r = run.result;
   std::string out = fmt::format("{}: added mass and damping about G by strip theory ({} sections)\n\n", c.name,
                                 c.analysis.method);
   out += natural_modes_text(r) + "\n";
   for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s) {
     out += fmt::format("speed {:.3g} m/s (omega = frequency of oscillation)\n", c.analysis.speeds[s]);
-    io::TextTable t({"omega", "A22", "B22", "A33", "B33", "A44", "B44", "A55", "B55", "A35", "B35", "A24", "A66"});
+    presentation::TextTable t({"omega", "A22", "B22", "A33", "B33", "A44", "B44", "A55", "B55", "A35", "B35", "A24", "A66"});
     for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
       const auto& m = r.radiation[s][w];
       t.add_row({fmt::format("{:.4f}", c.analysis.omega[w]), fmt::format("{:.4e}", m.added_mass(1, 1)),
@@ -194,9 +194,9 @@ std::string coefficients_text(const Run& run) {
 
 // RAO amplitude and phase per motion, one line per speed and heading (io/svg.hpp).
 std::string rao_svg(const Run& run) {
-  const auto& c = run.pc.case_file;
-  return io::plot_svg(io::rao_panels(run.input, run.result), 4,
-                      fmt::format("{}: RAOs ({} strips, {})", c.name, run.pc.strips.size(), c.analysis.method));
+  const auto& c = run.prepared.case_file;
+  return presentation::plot_svg(presentation::rao_panels(run.input, run.result), 4,
+                      fmt::format("{}: RAOs ({} strips, {})", c.name, run.prepared.strips.size(), c.analysis.method));
 }
 
 }  // namespace
@@ -215,11 +215,11 @@ void add_rao_command(CLI::App& app) {
     add_output_options(*cmd, opt->output, true);
     cmd->callback([opt] {
       const Run r = run_case(opt->case_path);
-      warn(r.pc.warnings);
+      warn(r.prepared.warnings);
       warn(r.result.warnings);
       if (!opt->plot.empty()) io::write_file_atomically(opt->plot, rao_svg(r));
       switch (opt->output.format) {
-        case Format::json: emit(opt->output, to_text(io::rao_json(r.pc, r.result))); break;
+        case Format::json: emit(opt->output, to_text(presentation::rao_json(r.prepared, r.result))); break;
         case Format::csv: emit(opt->output, rao_csv(r)); break;
         case Format::text: emit(opt->output, rao_text(r)); break;
       }
@@ -232,9 +232,9 @@ void add_rao_command(CLI::App& app) {
     add_output_options(*cmd, opt->output);
     cmd->callback([opt] {
       const Run r = run_case(opt->case_path);
-      warn(r.pc.warnings);
+      warn(r.prepared.warnings);
       warn(r.result.warnings);
-      emit(opt->output, opt->output.format == Format::json ? to_text(io::coefficients_json(r.pc, r.result))
+      emit(opt->output, opt->output.format == Format::json ? to_text(presentation::coefficients_json(r.prepared, r.result))
                                                            : coefficients_text(r));
     });
   }

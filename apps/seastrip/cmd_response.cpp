@@ -8,9 +8,9 @@
 #include "commands.hpp"
 #include "seastrip/core/dof.hpp"
 #include "seastrip/core/error.hpp"
-#include "seastrip/io/hull_files.hpp"
-#include "seastrip/io/json.hpp"
-#include "seastrip/io/text_table.hpp"
+#include "seastrip/workflow/prepared_case.hpp"
+#include "seastrip/presentation/json.hpp"
+#include "seastrip/presentation/text_table.hpp"
 #include "seastrip/motion/response.hpp"
 #include "seastrip/section/section_model.hpp"
 
@@ -38,7 +38,7 @@ void add_response_command(CLI::App& app) {
 
   cmd->callback([opt] {
     const CaseRun case_run = run_case(opt->case_path);
-    const io::PreparedCase& pc = case_run.pc;
+    const workflow::PreparedCase& pc = case_run.prepared;
     const SeakeepingInput& input = case_run.input;
     const SeakeepingResult& run = case_run.result;
     SeaState sea;
@@ -88,7 +88,7 @@ void add_response_command(CLI::App& app) {
       nlohmann::json dofs = nlohmann::json::array();
       for (auto n : kDofNames) dofs.push_back(std::string(n));
       j["dofs"] = dofs;
-      auto field = [&](auto get) { return io::nested_json<3>(r.motions, get); };
+      auto field = [&](auto get) { return presentation::nested_json<3>(r.motions, get); };
       j["significant_amplitude"] = field([](const ResponseValue& v) { return v.statistics.significant_amplitude; });
       j["rms"] = field([](const ResponseValue& v) { return v.statistics.rms; });
       j["zero_crossing_period"] = field([](const ResponseValue& v) { return v.statistics.zero_crossing_period; });
@@ -97,7 +97,7 @@ void add_response_command(CLI::App& app) {
       for (std::size_t p = 0; p < c.points.size(); ++p) {
         // [speed][heading] of this point (the leaf picks it from the per-heading points).
         auto axes = [&](auto member, auto get) {
-          return io::nested_json<2>(r.points, [&](const std::vector<PointStatistics>& at) {
+          return presentation::nested_json<2>(r.points, [&](const std::vector<PointStatistics>& at) {
             const AxisValues& v = at[p].*member;
             return nlohmann::json{get(v[0]), get(v[1]), get(v[2])};
           });
@@ -105,7 +105,7 @@ void add_response_command(CLI::App& app) {
         auto sig = [](const ResponseValue& v) { return v.statistics.significant_amplitude; };
         auto mpm = [](const ResponseValue& v) { return v.most_probable_maximum; };
         auto relative = [&](auto get) {
-          return io::nested_json<2>(r.points,
+          return presentation::nested_json<2>(r.points,
                                     [&](const std::vector<PointStatistics>& at) { return get(at[p].relative_motion); });
         };
         auto exceedance = [&](auto of, auto member) {
@@ -131,7 +131,7 @@ void add_response_command(CLI::App& app) {
       j["points"] = points;
       j["slamming_threshold_velocity"] = slam_velocity;
       if (!lin.roll.empty()) {  // [speed][heading]: the stochastic linearisation of the viscous roll damping
-        j["roll_linearisation"] = io::nested_json<2>(lin.roll, io::roll_linearisation_json);
+        j["roll_linearisation"] = presentation::nested_json<2>(lin.roll, presentation::roll_linearisation_json);
       }
       j["warnings"] = r.warnings;
       emit(opt->output, to_text(j));
@@ -154,7 +154,7 @@ void add_response_command(CLI::App& app) {
                              l.damping_ratio, l.frequency, l.roll_velocity_rms * deg, l.iterations,
                              l.converged ? "converged" : "NOT converged");
         }
-        io::TextTable t({"motion", "significant amplitude", "rms", "Tz [s]", "most probable max", "unit"});
+        presentation::TextTable t({"motion", "significant amplitude", "rms", "Tz [s]", "most probable max", "unit"});
         for (int d = 0; d < 6; ++d) {
           const ResponseValue& v = r.motions[s][b][static_cast<std::size_t>(d)];
           const double k = is_rotation(d) ? deg : 1.0;
@@ -184,7 +184,7 @@ void add_response_command(CLI::App& app) {
         }
         out += t.str();
         if (!c.points.empty()) {
-          io::TextTable w({"point", "z [m]", "relative motion signif. [m]", "Tz [s]", "most probable max [m]",
+          presentation::TextTable w({"point", "z [m]", "relative motion signif. [m]", "Tz [s]", "most probable max [m]",
                            "P(deck wet)", "wet per hour", "P(emerge)", "P(slam)", "slams per hour"});
           auto cell = [](const std::optional<Exceedance>& e, bool per_hour) {
             return e ? fmt::format("{:.3g}", per_hour ? e->per_hour : e->probability) : std::string("-");

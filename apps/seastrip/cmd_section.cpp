@@ -7,10 +7,10 @@
 
 #include "commands.hpp"
 #include "seastrip/core/error.hpp"
-#include "seastrip/io/atomic_file.hpp"
-#include "seastrip/io/hull_files.hpp"
-#include "seastrip/io/svg.hpp"
-#include "seastrip/io/text_table.hpp"
+#include "seastrip/io/staged_files.hpp"
+#include "seastrip/io/text_input.hpp"
+#include "seastrip/presentation/svg.hpp"
+#include "seastrip/presentation/text_table.hpp"
 #include "seastrip/section/lewis.hpp"
 #include "seastrip/section/section_model.hpp"
 
@@ -179,12 +179,12 @@ void add_section_command(CLI::App& app) {
     // b with sqrt(B/2g), roll with (B/2)^2).
     const double rA = env.rho * section.area, s = std::sqrt(B / (2 * env.g)), r2 = 0.25 * B * B;
     if (!opt->plot.empty()) {
-      io::PlotPanel pa{"added mass", "omega sqrt(B/2g)", "a / (rho A), a44 / (rho A B^2/4)", {}, true};
-      io::PlotPanel pb{"damping", "omega sqrt(B/2g)", "b sqrt(B/2g) / (rho A)", {}, true};
+      presentation::PlotPanel pa{"added mass", "omega sqrt(B/2g)", "a / (rho A), a44 / (rho A B^2/4)", {}, true};
+      presentation::PlotPanel pb{"damping", "omega sqrt(B/2g)", "b sqrt(B/2g) / (rho A)", {}, true};
       std::vector<double> x;
       for (double w : omega) x.push_back(w * s);
       auto series = [&](const char* name, auto get, double scale) {
-        io::PlotSeries ser;
+        presentation::PlotSeries ser;
         ser.label = name;
         ser.x = x;
         for (const auto& k : c) ser.y.push_back(get(k) / scale);
@@ -194,7 +194,7 @@ void add_section_command(CLI::App& app) {
                    series("a44", [](auto& k) { return k.a44; }, rA * r2)};
       pb.series = {series("b22", [](auto& k) { return k.b22; }, rA / s), series("b33", [](auto& k) { return k.b33; }, rA / s),
                    series("b44", [](auto& k) { return k.b44; }, rA * r2 / s)};
-      io::write_file_atomically(opt->plot, io::plot_svg({pa, pb}, 2, fmt::format("{}: {}", opt->method, shape)));
+      io::write_file_atomically(opt->plot, presentation::plot_svg({pa, pb}, 2, fmt::format("{}: {}", opt->method, shape)));
     }
 
     if (opt->output.format == Format::json) {
@@ -239,7 +239,7 @@ void add_section_command(CLI::App& app) {
     std::vector<std::string> header{"omega", "omega sqrt(B/2g)", "a22", "b22", "a33", "b33", "a44", "b44", "a24", "b24"};
     if (asymmetric) header.insert(header.end(), {"a23", "b23", "a34", "b34"});
     header.insert(header.end(), {"|F2|", "|F3|", "|F4|"});
-    io::TextTable t(header);
+    presentation::TextTable t(header);
     for (std::size_t i = 0; i < omega.size(); ++i) {
       const auto& k = c[i];
       const auto tot = f[i].total();

@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "seastrip/io/hull_files.hpp"
+#include "seastrip/workflow/run.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 #include "seastrip/wave/spectrum.hpp"
 #include <string>
@@ -47,13 +47,8 @@ nlohmann::json spectrum_json(const WaveSpectrum& spectrum);
 // Warnings from the library go to stderr, one line each, prefixed "warning: ".
 void warn(const std::vector<std::string>& warnings);
 
-// A case read, prepared and run through strip theory with its own method:
-// what `coefficients`, `rao` and `response` share.
-struct CaseRun {
-  io::PreparedCase pc;
-  SeakeepingInput input;
-  SeakeepingResult result;
-};
+// workflow::run_case with a progress bar on a terminal.
+using workflow::CaseRun;
 CaseRun run_case(const std::string& case_path);
 
 void add_hydrostatics_command(CLI::App& app);

@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include "commands.hpp"
-#include "seastrip/io/atomic_file.hpp"
-#include "seastrip/io/json.hpp"
+#include "seastrip/io/staged_files.hpp"
+#include "seastrip/presentation/json.hpp"
 #include "seastrip/section/section_model.hpp"
 
 namespace seastrip::cli {
@@ -129,13 +129,8 @@ class ProgressBar {
 }  // namespace
 
 CaseRun run_case(const std::string& case_path) {
-  CaseRun run;
   ProgressBar bar;  // before the geometry: slicing a fine mesh counts towards the second too
-  run.pc = io::prepare_case(io::read_case_file(case_path));
-  run.input = io::seakeeping_input(run.pc);
-  const auto model = make_section_model(run.pc.case_file.analysis.method);
-  run.result = run_seakeeping(run.input, *model, [&bar](std::size_t done, std::size_t total) { bar(done, total); });
-  return run;
+  return workflow::run_case(case_path, [&bar](std::size_t done, std::size_t total) { bar(done, total); });
 }
 
 }  // namespace seastrip::cli

@@ -25,7 +25,10 @@
 #include <string>
 #include <vector>
 
-#include "../io/temp_dir.hpp"
+#include "seastrip/io/mesh_files.hpp"
+#include "seastrip/io/offset_files.hpp"
+#include "seastrip/io/text_input.hpp"
+#include "temp_dir.hpp"
 
 extern char** environ;
 

@@ -21,15 +21,22 @@
 #include "seastrip/core/error.hpp"
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/io/database.hpp"
-#include "seastrip/io/json.hpp"
+#include "seastrip/presentation/json.hpp"
 #include "seastrip/io/mesh_formats.hpp"
 #include "seastrip/io/netcdf.hpp"
 #include "seastrip/io/pdstrip_input.hpp"
 #include "seastrip/io/wamit.hpp"
+#include "seastrip/workflow/run.hpp"
+#include "seastrip/io/staged_files.hpp"
+#include "seastrip/io/mesh_files.hpp"
+#include "seastrip/io/offset_files.hpp"
+#include "seastrip/io/text_input.hpp"
 #include "temp_dir.hpp"
 
 namespace seastrip::io {
 namespace {
+using namespace seastrip::workflow;  // NOLINT: the tests read the case layer's names unqualified
+using namespace seastrip::presentation;  // NOLINT
 
 namespace fs = std::filesystem;
 using testing::slurp;
@@ -55,14 +62,16 @@ struct BoxRun {
   HydroDatabase db;
 };
 
+PdstripShip ship_of(const PreparedCase& pc) { return {pc.case_file.name, pc.case_file.path.string(), pc.floating.z_keel}; }
+
 const BoxRun& box_run() {
   static const std::unique_ptr<BoxRun> run = [] {
     auto r = std::make_unique<BoxRun>();
-    r->pc = prepare_case(parse_case(box_case_yaml(box_stl), fs::path(SEASTRIP_SOURCE_DIR) / "box-small.yaml"));
-    r->input = seakeeping_input(r->pc);
-    const auto model = make_section_model("halfcircle");
-    r->result = run_seakeeping(r->input, *model);
-    r->db = make_database(r->pc, r->input, r->result, *model, true);
+    const CaseRun box = run_case(parse_case(box_case_yaml(box_stl), fs::path(SEASTRIP_SOURCE_DIR) / "box-small.yaml"));
+    r->pc = box.prepared;
+    r->input = box.input;
+    r->result = box.result;
+    r->db = hydro_database(box, true);
     return r;
   }();
   return *run;
@@ -434,7 +443,14 @@ TEST(Csv, MissingDirectoryLeavesNoFile) {
 TEST(Files, WrittenTogetherOrNotAtAll) {
   TempDir dir;
   fs::create_directory(dir / "b.txt");
-  EXPECT_THROW(write_files_together({{dir / "a.txt", "a"}, {dir / "b.txt", "b"}}), InputError);
+  EXPECT_THROW(
+      {
+        StagedFiles files;
+        files.stage(dir / "a.txt", "a");
+        files.stage(dir / "b.txt", "b");
+        files.commit();
+      },
+      InputError);
   EXPECT_FALSE(fs::exists(dir / "a.txt"));
   std::size_t n = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++n;
@@ -547,7 +563,7 @@ std::vector<std::string> tokens(const std::string& line) {
 
 TEST(Pdstrip, OffsetsReadBackToTheStrips) {
   const BoxRun& run = box_run();
-  const PdstripFiles files = pdstrip_files(run.pc, run.input);
+  const PdstripFiles files = pdstrip_files(run.input, ship_of(run.pc));
   const PdstripOffsets back = parse_pdstrip_offsets(files.offsets, "pdstrip.off");
   EXPECT_TRUE(back.symmetric);
   EXPECT_DOUBLE_EQ(back.draft, 5.0);
@@ -567,7 +583,7 @@ TEST(Pdstrip, OffsetsReadBackToTheStrips) {
 
 TEST(Pdstrip, InputFileFollowsPdstripsReadStatements) {
   const BoxRun& run = box_run();
-  const PdstripFiles files = pdstrip_files(run.pc, run.input);
+  const PdstripFiles files = pdstrip_files(run.input, ship_of(run.pc));
   std::vector<std::vector<std::string>> lines;
   std::istringstream in(files.input);
   for (std::string l; std::getline(in, l);) lines.push_back(tokens(l));
@@ -601,11 +617,11 @@ TEST(Pdstrip, InputFileFollowsPdstripsReadStatements) {
 
 TEST(Pdstrip, WritesIntoAnExistingDirectoryOnly) {
   TempDir dir;
-  const auto paths = write_pdstrip(dir.path(), box_run().pc, box_run().input);
+  const auto paths = write_pdstrip(dir.path(), box_run().input, ship_of(box_run().pc));
   ASSERT_EQ(paths.size(), 2u);
   EXPECT_TRUE(fs::exists(dir / "pdstrip.inp"));
-  EXPECT_EQ(slurp(dir / "pdstrip.off"), pdstrip_files(box_run().pc, box_run().input).offsets);
-  EXPECT_THROW(write_pdstrip(dir / "missing", box_run().pc, box_run().input), InputError);
+  EXPECT_EQ(slurp(dir / "pdstrip.off"), pdstrip_files(box_run().input, ship_of(box_run().pc)).offsets);
+  EXPECT_THROW(write_pdstrip(dir / "missing", box_run().input, ship_of(box_run().pc)), InputError);
   EXPECT_FALSE(fs::exists(dir / "missing"));
 }
 

@@ -57,11 +57,12 @@
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/geometry/parametric.hpp"
 #include "seastrip/geometry/slicer.hpp"
-#include "seastrip/io/svg.hpp"
+#include "seastrip/presentation/svg.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 
 namespace seastrip {
 namespace {
+using namespace seastrip::presentation;  // NOLINT
 
 constexpr double pi = std::numbers::pi;
 constexpr double L = 3.0, g = 9.81, rho = 1000.0;  // model scale, fresh water (report section 2)
@@ -515,30 +516,30 @@ TEST(WigleyValidation, SurgeDoesNotEnterTheComparison) {
 // ------------------------------------------------------------ overlay plots
 
 // Measured points as markers, seastrip as lines, one colour per hull.
-io::PlotSeries line(const std::string& label, std::vector<double> x, std::vector<double> y, const std::string& colour) {
-  io::PlotSeries s;
+presentation::PlotSeries line(const std::string& label, std::vector<double> x, std::vector<double> y, const std::string& colour) {
+  presentation::PlotSeries s;
   s.label = label;
   s.x = std::move(x);
   s.y = std::move(y);
   s.colour = colour;
   return s;
 }
-io::PlotSeries markers(const std::string& label, std::vector<double> x, std::vector<double> y,
+presentation::PlotSeries markers(const std::string& label, std::vector<double> x, std::vector<double> y,
                        const std::string& colour) {
-  io::PlotSeries s = line(label, std::move(x), std::move(y), colour);
+  presentation::PlotSeries s = line(label, std::move(x), std::move(y), colour);
   s.markers = true;
   return s;
 }
 
 const std::map<std::string, std::string> colour = {{"I", "#2ca02c"}, {"III", "#1f77b4"}, {"IV", "#d62728"}};
 
-io::PlotSeries computed_rao(const HullRun& r, double fn, bool pitch) {
+presentation::PlotSeries computed_rao(const HullRun& r, double fn, bool pitch) {
   std::vector<double> y;
   for (double lam : lambda_curve()) y.push_back(pitch ? r.pitch(fn, lam) : r.heave(fn, lam));
   return line("seastrip " + r.hull.name, lambda_curve(), y, colour.at(r.hull.name));
 }
 
-io::PlotSeries measured(const test::Table& t, const std::string& hull, const std::string& x_column,
+presentation::PlotSeries measured(const test::Table& t, const std::string& hull, const std::string& x_column,
                         const std::string& y_column, double fn = -1.0) {
   std::vector<double> x, y;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
@@ -552,12 +553,12 @@ io::PlotSeries measured(const test::Table& t, const std::string& hull, const std
 
 // Room above the highest point so that the legend (top right) covers no data:
 // an invisible one-point series with no legend entry.
-void add_headroom(io::PlotPanel& p, double factor = 1.3) {
+void add_headroom(presentation::PlotPanel& p, double factor = 1.3) {
   double top = 0.0;
   for (const auto& s : p.series)
     for (double y : s.y)
       if (std::isfinite(y)) top = std::max(top, y);
-  io::PlotSeries room;
+  presentation::PlotSeries room;
   room.x = {p.series.front().x.front()};
   room.y = {factor * top};
   room.colour = "none";
@@ -571,7 +572,7 @@ std::map<std::string, std::string> overlay_plots() {
   std::map<std::string, std::string> out;
   const std::string rao_x = "lambda / L";
   {
-    std::vector<io::PlotPanel> p(3);
+    std::vector<presentation::PlotPanel> p(3);
     p[0] = {"heave, Fn 0 (Table 10)", rao_x, "z_a / zeta_a", {}};
     p[0].series = {computed_rao(run_iii(), 0.0, false), computed_rao(run_iv(), 0.0, false),
                    measured(table10(), "III", "lambda_over_L", "heave"),
@@ -584,10 +585,10 @@ std::map<std::string, std::string> overlay_plots() {
                    measured(table8(), "I", "lambda_over_L", "heave", 0.3)};
     for (auto& panel : p) add_headroom(panel, 1.45);
     out["wigley_heave_rao.svg"] =
-        io::plot_svg(p, 3, "Wigley hulls in head waves: heave, seastrip (close-fit, 40 strips) and Journee (1992)");
+        presentation::plot_svg(p, 3, "Wigley hulls in head waves: heave, seastrip (close-fit, 40 strips) and Journee (1992)");
   }
   {
-    std::vector<io::PlotPanel> p(4);
+    std::vector<presentation::PlotPanel> p(4);
     const std::string pitch_y = "theta_a L / (2 pi zeta_a)";
     p[0] = {"pitch, Fn 0 (Table 10)", rao_x, pitch_y, {}};
     p[0].series = {computed_rao(run_iii(), 0.0, true), computed_rao(run_iv(), 0.0, true),
@@ -600,8 +601,8 @@ std::map<std::string, std::string> overlay_plots() {
       p[1].series.push_back(line("seastrip " + r->hull.name, lambda_curve(), y, colour.at(r->hull.name)));
     }
     for (const std::string hull : {"III", "IV"}) {
-      io::PlotSeries m = measured(table10(), hull, "lambda_over_L", "eps_z_deg");
-      const io::PlotSeries th = measured(table10(), hull, "lambda_over_L", "eps_theta_deg");
+      presentation::PlotSeries m = measured(table10(), hull, "lambda_over_L", "eps_z_deg");
+      const presentation::PlotSeries th = measured(table10(), hull, "lambda_over_L", "eps_theta_deg");
       for (std::size_t i = 0; i < m.y.size(); ++i) m.y[i] = phase_0_360(m.y[i] - th.y[i]);
       p[1].series.push_back(m);
     }
@@ -611,11 +612,11 @@ std::map<std::string, std::string> overlay_plots() {
     p[3].series = {computed_rao(run_iii(), 0.3, true), computed_rao(run_i(), 0.3, true)};
     for (auto& panel : p) add_headroom(panel);
     out["wigley_pitch_rao.svg"] =
-        io::plot_svg(p, 2, "Wigley hulls in head waves: pitch, seastrip (close-fit, 40 strips) and Journee (1992)");
+        presentation::plot_svg(p, 2, "Wigley hulls in head waves: pitch, seastrip (close-fit, 40 strips) and Journee (1992)");
   }
   {
     const HullRun& r = run_iii();
-    std::vector<io::PlotPanel> p(4);
+    std::vector<presentation::PlotPanel> p(4);
     const std::string w_x = "omega sqrt(L/g)";
     std::vector<double> a, b;
     for (double w : omega_nd_curve()) {
@@ -638,12 +639,12 @@ std::map<std::string, std::string> overlay_plots() {
     {
       std::vector<double> y;
       for (double w : omega_nd_curve()) y.push_back(r.b55(0.0, w));
-      io::PlotSeries zero = line("seastrip Fn 0", omega_nd_curve(), y, "#555555");
+      presentation::PlotSeries zero = line("seastrip Fn 0", omega_nd_curve(), y, "#555555");
       zero.dashed = true;
       p[2].series.push_back(zero);
     }
     for (const auto& [fn, col] : fn_colour) {
-      io::PlotSeries m = measured(table3(), "III", "omega_nd", "B55", fn);
+      presentation::PlotSeries m = measured(table3(), "III", "omega_nd", "B55", fn);
       m.label = fmt::format("Journee Fn {}", fn);
       m.colour = col;
       p[2].series.push_back(m);
@@ -656,14 +657,14 @@ std::map<std::string, std::string> overlay_plots() {
       x3.push_back(std::abs(f(2)) / c(2, 2));
       x5.push_back(std::abs(f(4)) / (2.0 * pi / (lam * L) * c(4, 4)));
     }
-    io::PlotSeries m3 = measured(table6(), "III", "lambda_over_L", "X3"), m5 = measured(table6(), "III", "lambda_over_L", "X5");
+    presentation::PlotSeries m3 = measured(table6(), "III", "lambda_over_L", "X3"), m5 = measured(table6(), "III", "lambda_over_L", "X5");
     m3.label = "Journee X3''";
     m5.label = "Journee X5''";
     m5.colour = "#d62728";
     p[3].series = {line("seastrip X3''", lambda_curve(), x3, colour.at("III")),
                    line("seastrip X5''", lambda_curve(), x5, "#d62728"), m3, m5};
     for (auto& panel : p) add_headroom(panel, 1.35);
-    out["wigley_coefficients.svg"] = io::plot_svg(
+    out["wigley_coefficients.svg"] = presentation::plot_svg(
         p, 2, "Wigley III at speed: coefficients and wave loads, seastrip (close-fit, 40 strips) and Journee (1992)");
   }
   return out;

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "../io/temp_dir.hpp"
+#include "temp_dir.hpp"
 #include "seastrip/core/error.hpp"
 #include "seastrip/io/scatter_file.hpp"
 

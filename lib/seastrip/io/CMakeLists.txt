@@ -1,5 +1,8 @@
+# File formats only: readers and writers of meshes, offset tables, scatter
+# diagrams and the hydrodynamic database. No format runs physics; none takes
+# the prepared case (that is the workflow layer's, above this one).
 seastrip_module(io
-  SOURCES atomic_file.cpp case_file.cpp hull_files.cpp json.cpp scatter_file.cpp svg.cpp text_table.cpp wamit.cpp
-          database.cpp netcdf.cpp mesh_formats.cpp pdstrip_input.cpp report.cpp barge_comparison.cpp
-  DEPENDS seastrip_motion seastrip_operability seastrip_barge nlohmann_json::nlohmann_json
-  PRIVATE_DEPENDS yaml-cpp assimp::assimp netCDF::netcdf)
+  SOURCES text_input.cpp staged_files.cpp mesh_files.cpp mesh_formats.cpp offset_files.cpp scatter_file.cpp
+          database.cpp wamit.cpp netcdf.cpp pdstrip_input.cpp
+  DEPENDS seastrip_motion seastrip_operability
+  PRIVATE_DEPENDS assimp::assimp netCDF::netcdf)

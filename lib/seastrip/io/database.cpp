@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/io/staged_files.hpp"
 
 namespace seastrip::io {
 namespace {
@@ -21,13 +22,6 @@ namespace fs = std::filesystem;
 template <class T>
 void check_shape(const std::vector<T>& v, std::size_t n, const char* what) {
   if (v.size() != n) throw Error(fmt::format("seakeeping result: {} has {} entries, expected {}", what, v.size(), n));
-}
-
-fs::path directory_of(const fs::path& path) { return path.has_parent_path() ? path.parent_path() : fs::path("."); }
-
-fs::path temporary_beside(const fs::path& path) {
-  std::random_device rd;
-  return directory_of(path) / fmt::format(".{}.tmp-{:08x}", path.filename().string(), rd());
 }
 
 // Seventeen significant digits: a double prints and reads back to itself.
@@ -98,96 +92,6 @@ HydroDatabase make_database(const SeakeepingInput& input, const SeakeepingResult
   return db;
 }
 
-HydroDatabase make_database(const PreparedCase& pc, const SeakeepingInput& input, const SeakeepingResult& result,
-                            const SectionModel& model, bool with_sectional) {
-  HydroDatabase db = make_database(input, result);
-  db.case_name = pc.case_file.name;
-  db.method = std::string(model.name());
-  for (const auto& w : pc.warnings) db.warnings.push_back(w);
-  db.added_mass_infinite_frequency = infinite_frequency_added_mass(
-      input.strips, model, input.environment, input.hydrostatics.centre_of_gravity, input.hydrostatics.displacement_mass);
-  if (with_sectional) {
-    SectionalTable t;
-    for (const Strip& s : input.strips) {
-      t.x.push_back(s.x);
-      t.length.push_back(s.length);
-    }
-    t.coefficients.resize(input.omega.size());
-    for (auto& row : t.coefficients) row.resize(input.strips.size());
-    for (std::size_t i = 0; i < input.strips.size(); ++i) {
-      if (input.strips[i].section.empty()) continue;
-      const auto prepared = model.prepare_section(input.strips[i].section);
-      for (std::size_t w = 0; w < input.omega.size(); ++w)
-        t.coefficients[w][i] = prepared->solve(input.omega[w], input.environment)->coefficients();
-    }
-    db.sectional = std::move(t);
-  }
-  return db;
-}
-
-void check_output_path(const fs::path& path) {
-  const fs::path dir = directory_of(path);
-  std::error_code ec;
-  if (path.filename().empty()) throw InputError(path.string(), "", "cannot write: no file name");
-  if (!fs::is_directory(dir, ec))
-    throw InputError(path.string(), "", fmt::format("cannot write: directory '{}' does not exist", dir.string()));
-  if (fs::is_directory(path, ec)) throw InputError(path.string(), "", "cannot write: it is a directory");
-  // Trying is the only reliable test of writability (permissions, read-only
-  // mounts, ACLs); the probe is removed at once.
-  const fs::path probe = temporary_beside(path);
-  {
-    std::ofstream out(probe, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path.string(), "", fmt::format("cannot write: {}", std::strerror(errno)));
-  }
-  fs::remove(probe, ec);
-}
-
-void write_files_together(const std::vector<std::pair<fs::path, std::string>>& files) {
-  std::vector<fs::path> temporaries;
-  auto discard = [&] {
-    std::error_code ignored;
-    for (const auto& t : temporaries) fs::remove(t, ignored);
-  };
-  for (const auto& [path, text] : files) {
-    std::error_code ec;
-    const fs::path dir = directory_of(path);
-    if (!fs::is_directory(dir, ec)) {
-      discard();
-      throw InputError(path.string(), "", fmt::format("cannot write: directory '{}' does not exist", dir.string()));
-    }
-    if (fs::is_directory(path, ec)) {
-      discard();
-      throw InputError(path.string(), "", "cannot write: it is a directory");
-    }
-    const fs::path tmp = temporary_beside(path);
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      const std::string why = std::strerror(errno);
-      discard();
-      throw InputError(path.string(), "", fmt::format("cannot write: {}", why));
-    }
-    temporaries.push_back(tmp);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      discard();
-      throw InputError(path.string(), "", "write failed (disk full?)");
-    }
-  }
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    std::error_code ec;
-    fs::rename(temporaries[i], files[i].first, ec);
-    if (ec) {
-      // Renames within one directory fail only for a vanished directory or a
-      // target turned into a directory meanwhile; drop what is left.
-      std::error_code ignored;
-      for (std::size_t j = i; j < temporaries.size(); ++j) fs::remove(temporaries[j], ignored);
-      throw InputError(files[i].first.string(), "", fmt::format("cannot write: {}", ec.message()));
-    }
-  }
-}
-
 CsvTables csv_tables(const HydroDatabase& db) {
   CsvTables t;
   constexpr double deg = 180.0 / std::numbers::pi;
@@ -232,17 +136,14 @@ std::vector<fs::path> write_csv(const fs::path& path, const HydroDatabase& db) {
   fs::path base = path;
   if (base.extension() == ".csv") base.replace_extension();
   const CsvTables t = csv_tables(db);
-  std::vector<std::pair<fs::path, std::string>> files;
+  StagedFiles files;
   for (const auto& [suffix, text] : {std::pair{"_coefficients.csv", &t.coefficients}, std::pair{"_excitation.csv", &t.excitation},
                                      std::pair{"_rao.csv", &t.rao}, std::pair{"_matrices.csv", &t.matrices}}) {
     fs::path p = base;
     p += suffix;
-    files.emplace_back(p, *text);
+    files.stage(p, *text);
   }
-  write_files_together(files);
-  std::vector<fs::path> out;
-  for (const auto& f : files) out.push_back(f.first);
-  return out;
+  return files.commit();
 }
 
 }  // namespace seastrip::io

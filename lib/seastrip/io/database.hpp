@@ -25,7 +25,6 @@
 #include <vector>
 
 #include "seastrip/core/environment.hpp"
-#include "seastrip/io/hull_files.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 #include "seastrip/section/section_model.hpp"
 
@@ -85,27 +84,11 @@ struct HydroDatabase {
   std::optional<std::size_t> zero_speed() const;
 };
 
-// The database of a run, without the case's metadata (a made-up run in a
-// test, or a caller that has no PreparedCase). Throws Error when the result
-// does not have the shape of the input.
+// The database of a run, without the case's metadata (which the workflow's
+// hydro_database adds, with the section model's infinite-frequency and
+// sectional coefficients). Throws Error when the result does not have the
+// shape of the input.
 HydroDatabase make_database(const SeakeepingInput& input, const SeakeepingResult& result);
-
-// With the case's name, method, strips and, through the section model, the
-// infinite-frequency added mass and the sectional coefficients (one more
-// section solve per strip and frequency: `with_sectional = false` skips that).
-HydroDatabase make_database(const PreparedCase& pc, const SeakeepingInput& input, const SeakeepingResult& result,
-                            const SectionModel& model, bool with_sectional = true);
-
-// Several files that belong together (WAMIT's .1 .3 .4 .hst .frc, the CSV
-// tables): every text is written to a temporary name beside its target
-// first, and only when all are written are they renamed into place, so a
-// failure leaves none of them (and no temporary). Throws InputError naming
-// the path that failed.
-void write_files_together(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
-
-// Checks, before any output, that `path`'s directory exists and is writable
-// and `path` is not a directory. Throws InputError naming the path.
-void check_output_path(const std::filesystem::path& path);
 
 // ------------------------------------------------------------------- CSV
 // Long-format tables, one row per value, columns named in the header line:

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "seastrip/core/error.hpp"
-#include "seastrip/io/atomic_file.hpp"
-#include "seastrip/io/hull_files.hpp"
+#include "seastrip/io/staged_files.hpp"
+#include "seastrip/io/text_input.hpp"
 
 namespace seastrip::io {
 namespace {

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/io/staged_files.hpp"
 
 namespace seastrip::io {
 namespace {
@@ -243,29 +244,13 @@ std::vector<fs::path> write_netcdf(const fs::path& path, const HydroDatabase& db
     throw InputError(path.string(), "", "nothing to write: the run has no speed, frequency or heading");
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path.string(), "", "cannot write: it is a directory");
-  std::vector<fs::path> targets, temporaries;
-  for (std::size_t s = 0; s < db.speeds.size(); ++s) targets.push_back(netcdf_path(path, db, s));
-  auto discard = [&] {
-    std::error_code ignored;
-    for (const auto& t : temporaries) fs::remove(t, ignored);
-  };
-  std::random_device rd;
-  try {
-    for (std::size_t s = 0; s < targets.size(); ++s) {
-      check_output_path(targets[s]);
-      const fs::path dir = targets[s].has_parent_path() ? targets[s].parent_path() : fs::path(".");
-      temporaries.push_back(dir / fmt::format(".{}.tmp-{:08x}", targets[s].filename().string(), rd()));
-      write_one(temporaries.back(), targets[s], db, s);
-    }
-    for (std::size_t s = 0; s < targets.size(); ++s) {
-      fs::rename(temporaries[s], targets[s], ec);
-      if (ec) throw InputError(targets[s].string(), "", fmt::format("cannot write: {}", ec.message()));
-    }
-  } catch (...) {
-    discard();
-    throw;
+  StagedFiles files;
+  for (std::size_t s = 0; s < db.speeds.size(); ++s) {
+    const fs::path target = netcdf_path(path, db, s);
+    check_output_path(target);
+    write_one(files.stage_path(target), target, db, s);
   }
-  return targets;
+  return files.commit();
 }
 
 }  // namespace seastrip::io

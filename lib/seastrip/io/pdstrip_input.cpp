@@ -8,6 +8,7 @@
 #include <set>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/io/staged_files.hpp"
 #include "seastrip/io/database.hpp"
 
 namespace seastrip::io {
@@ -21,9 +22,9 @@ constexpr double deg = 180.0 / std::numbers::pi;
 
 }  // namespace
 
-PdstripFiles pdstrip_files(const PreparedCase& pc, const SeakeepingInput& input, const std::string& offsets_name) {
-  const std::string where = pc.case_file.path.string();
-  const auto& strips = pc.strips;
+PdstripFiles pdstrip_files(const SeakeepingInput& input, const PdstripShip& ship, const std::string& offsets_name) {
+  const std::string& where = ship.source;
+  const auto& strips = input.strips;
   // PDStrip's array limits (nsemax, nofmax, nomma, nvmax, nmumax, nbmax in pdstrip.f90).
   if (strips.size() > 100)
     throw InputError(where, "analysis.strips", fmt::format("PDStrip takes at most 100 sections, the case has {} strips", strips.size()));
@@ -31,10 +32,10 @@ PdstripFiles pdstrip_files(const PreparedCase& pc, const SeakeepingInput& input,
     throw InputError(where, "analysis.omega", fmt::format("PDStrip takes at most 200 wavelengths, the case has {}", input.omega.size()));
   if (input.speeds.size() > 50)
     throw InputError(where, "analysis.speeds", fmt::format("PDStrip takes at most 50 speeds, the case has {}", input.speeds.size()));
-  if (pc.case_file.points.size() > 200)
+  if (input.points.size() > 200)
     throw InputError(where, "points", "PDStrip takes at most 200 motion points");
 
-  const double z_base = pc.floating.z_keel;  // body-frame z of the hull's lowest point
+  const double z_base = ship.z_keel;  // body-frame z of the hull's lowest point
   const double draft = -z_base;
   PdstripFiles f;
   std::size_t written = 0;
@@ -61,7 +62,7 @@ PdstripFiles pdstrip_files(const PreparedCase& pc, const SeakeepingInput& input,
 
   std::string& in = f.input;
   in += "0 t t f\n";
-  std::string title = pc.case_file.name.empty() ? std::string("seastrip case") : pc.case_file.name;
+  std::string title = ship.name.empty() ? std::string("seastrip case") : ship.name;
   title = fmt::format("{} (from seastrip export)", title).substr(0, 80);
   in += title + "\n";
   // Section wave angles: each heading folded into [-90, 90] deg.
@@ -79,15 +80,14 @@ PdstripFiles pdstrip_files(const PreparedCase& pc, const SeakeepingInput& input,
   in += fmt::format(" {}\n", offsets_name);
   in += "f\n";
   const Eigen::Vector3d& G = input.hydrostatics.centre_of_gravity;
-  const RadiiOfGyration& k = pc.case_file.loading.gyration;
+  const RadiiOfGyration& k = input.gyration;
   in += fmt::format("{} {} {} {} {} {} {} 0 0 0\n", num(input.hydrostatics.mass), num(G.x()), num(G.y()), num(G.z() - z_base),
                     num(k.roll * k.roll), num(k.pitch * k.pitch), num(k.yaw * k.yaw));
   for (std::size_t i = 0; i < written; ++i) in += i == 0 ? "0" : " 0";
   in += "\n";
   in += "0 0\n0\n0\n0\n0 0 0 0 0\n";
-  in += fmt::format("{}", pc.case_file.points.size());
-  for (const auto& p : pc.case_file.points)
-    in += fmt::format(" {} {} {}", num(p.position.x()), num(p.position.y()), num(p.position.z() - z_base));
+  in += fmt::format("{}", input.points.size());
+  for (const Eigen::Vector3d& p : input.points) in += fmt::format(" {} {} {}", num(p.x()), num(p.y()), num(p.z() - z_base));
   in += "\n";
   // Wavelengths for the case's frequencies, longest first as PDStrip's examples list them.
   std::vector<double> omega = input.omega;
@@ -101,17 +101,17 @@ PdstripFiles pdstrip_files(const PreparedCase& pc, const SeakeepingInput& input,
   return f;
 }
 
-std::vector<std::filesystem::path> write_pdstrip(const std::filesystem::path& directory, const PreparedCase& pc,
-                                                 const SeakeepingInput& input) {
+std::vector<std::filesystem::path> write_pdstrip(const std::filesystem::path& directory, const SeakeepingInput& input,
+                                                 const PdstripShip& ship) {
   std::error_code ec;
   if (!std::filesystem::is_directory(directory, ec))
     throw InputError(directory.string(), "",
                      "pdstrip export writes pdstrip.inp and pdstrip.off into a directory, and this is not one");
-  const PdstripFiles f = pdstrip_files(pc, input, "pdstrip.off");
-  const std::vector<std::pair<std::filesystem::path, std::string>> files{{directory / "pdstrip.inp", f.input},
-                                                                         {directory / "pdstrip.off", f.offsets}};
-  write_files_together(files);
-  return {files[0].first, files[1].first};
+  const PdstripFiles f = pdstrip_files(input, ship, "pdstrip.off");
+  StagedFiles files;
+  files.stage(directory / "pdstrip.inp", f.input);
+  files.stage(directory / "pdstrip.off", f.offsets);
+  return files.commit();
 }
 
 }  // namespace seastrip::io

@@ -3,7 +3,7 @@
 // PDStrip (Soeding & Bertram's public-domain strip method) on exactly the
 // sections seastrip saw and compare.
 //
-// The offset file is the format parse_pdstrip_offsets (hull_files.hpp)
+// The offset file is the format parse_pdstrip_offsets (offset_files.hpp)
 // reads: `nse sym draft`, then per section `x nof ngap`, the y values, the z
 // values; one section per strip at the strip's centre, the wetted port half
 // from the keel point on y = 0 up to the waterline point (PDStrip requires
@@ -38,10 +38,18 @@
 #include <string>
 #include <vector>
 
-#include "seastrip/io/hull_files.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 
 namespace seastrip::io {
+
+// What the files need beyond the seakeeping input: the case's name (the
+// title), where it came from (for error messages) and the body-frame z of the
+// hull's lowest point (PDStrip's z is measured up from it).
+struct PdstripShip {
+  std::string name;
+  std::string source;
+  double z_keel = 0.0;
+};
 
 struct PdstripFiles {
   std::string offsets;  // the offset file
@@ -52,11 +60,12 @@ struct PdstripFiles {
 // Throws InputError for a hull PDStrip's symmetric offset format cannot hold
 // (a strip with several or asymmetric wetted pieces) or beyond PDStrip's
 // array limits (100 sections, 240 points a section, 200 wavelengths, 50 speeds).
-PdstripFiles pdstrip_files(const PreparedCase& pc, const SeakeepingInput& input, const std::string& offsets_name = "pdstrip.off");
+PdstripFiles pdstrip_files(const SeakeepingInput& input, const PdstripShip& ship,
+                           const std::string& offsets_name = "pdstrip.off");
 
 // Writes DIR/pdstrip.inp and DIR/pdstrip.off together (the directory must
 // exist; PDStrip reads pdstrip.inp from its working directory). Returns the paths.
-std::vector<std::filesystem::path> write_pdstrip(const std::filesystem::path& directory, const PreparedCase& pc,
-                                                 const SeakeepingInput& input);
+std::vector<std::filesystem::path> write_pdstrip(const std::filesystem::path& directory, const SeakeepingInput& input,
+                                                 const PdstripShip& ship);
 
 }  // namespace seastrip::io

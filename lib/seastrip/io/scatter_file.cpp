@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "seastrip/core/error.hpp"
-#include "seastrip/io/hull_files.hpp"
+#include "seastrip/io/text_input.hpp"
 
 namespace seastrip::io {
 namespace {

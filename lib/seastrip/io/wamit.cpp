@@ -10,6 +10,7 @@
 
 #include "seastrip/core/dof.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/io/staged_files.hpp"
 
 namespace seastrip::io {
 namespace {
@@ -142,18 +143,15 @@ WamitFiles wamit_files(const HydroDatabase& db, double length) {
 std::vector<std::filesystem::path> write_wamit(const std::filesystem::path& base, const HydroDatabase& db,
                                                double length) {
   const WamitFiles f = wamit_files(db, length);
-  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  StagedFiles files;
   for (const auto& [extension, text] : {std::pair{".1", &f.added_mass_damping}, std::pair{".3", &f.excitation},
                                         std::pair{".4", &f.motions}, std::pair{".hst", &f.stiffness},
                                         std::pair{".frc", &f.force_control}}) {
     std::filesystem::path p = base;
     p += extension;
-    files.emplace_back(std::move(p), *text);
+    files.stage(p, *text);
   }
-  write_files_together(files);
-  std::vector<std::filesystem::path> paths;
-  for (const auto& file : files) paths.push_back(file.first);
-  return paths;
+  return files.commit();
 }
 
 }  // namespace seastrip::io

@@ -66,7 +66,7 @@ void check_wamit_export(const HydroDatabase& db, double length);
 WamitFiles wamit_files(const HydroDatabase& db, double length = 1.0);
 
 // Writes base.1, base.3, base.4, base.hst, base.frc together (all or none:
-// write_files_together) and returns their paths. Throws InputError naming the
+// StagedFiles) and returns their paths. Throws InputError naming the
 // path when a file cannot be written.
 std::vector<std::filesystem::path> write_wamit(const std::filesystem::path& base, const HydroDatabase& db,
                                                double length = 1.0);

@@ -8,13 +8,17 @@
 #include <string>
 
 #include "seastrip/core/error.hpp"
-#include "seastrip/io/atomic_file.hpp"
-#include "seastrip/io/svg.hpp"
-#include "seastrip/io/text_table.hpp"
+#include "seastrip/io/staged_files.hpp"
+#include "seastrip/presentation/svg.hpp"
+#include "seastrip/presentation/text_table.hpp"
+#include "seastrip/io/mesh_files.hpp"
+#include "seastrip/io/offset_files.hpp"
+#include "seastrip/io/text_input.hpp"
 #include "temp_dir.hpp"
 
 namespace seastrip::io {
 namespace {
+using namespace seastrip::presentation;  // NOLINT
 
 using testing::TempDir;
 

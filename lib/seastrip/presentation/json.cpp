@@ -1,10 +1,13 @@
-#include "seastrip/io/json.hpp"
+#include "seastrip/presentation/json.hpp"
 
 #include <numbers>
 
 #include "seastrip/core/dof.hpp"
 
-namespace seastrip::io {
+namespace seastrip::presentation {
+
+using workflow::PreparedCase;
+using workflow::CaseFile;
 
 nlohmann::json matrix_to_json(const Eigen::MatrixXd& m) {
   nlohmann::json rows = nlohmann::json::array();
@@ -86,22 +89,6 @@ nlohmann::json sections_json(const PreparedCase& pc) {
     strips.push_back(js);
   }
   return {{"name", pc.case_file.name}, {"strips", strips}, {"warnings", pc.warnings}};
-}
-
-SeakeepingInput seakeeping_input(const PreparedCase& pc) {
-  const CaseFile& c = pc.case_file;
-  SeakeepingInput in;
-  in.strips = pc.strips;
-  in.hydrostatics = pc.from_mesh;
-  in.gyration = c.loading.gyration;
-  in.environment = c.environment;
-  in.omega = c.analysis.omega;
-  for (double d : c.analysis.headings_deg) in.headings.push_back(d * std::numbers::pi / 180.0);
-  in.speeds = c.analysis.speeds;
-  in.roll_damping = c.analysis.roll_damping;
-  in.roll_damping.bilge_keels = c.appendages.bilge_keels;
-  for (const auto& p : c.points) in.points.push_back(p.position);
-  return in;
 }
 
 namespace {
@@ -243,4 +230,4 @@ nlohmann::json rao_json(const PreparedCase& pc, const SeakeepingResult& r) {
   return j;
 }
 
-}  // namespace seastrip::io
+}  // namespace seastrip::presentation

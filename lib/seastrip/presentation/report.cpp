@@ -1,4 +1,4 @@
-#include "seastrip/io/report.hpp"
+#include "seastrip/presentation/report.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -6,9 +6,13 @@
 #include <numbers>
 
 #include "seastrip/core/dof.hpp"
-#include "seastrip/io/text_table.hpp"
+#include "seastrip/presentation/text_table.hpp"
 
-namespace seastrip::io {
+namespace seastrip::presentation {
+
+using workflow::PreparedCase;
+using workflow::BargeComparison;
+using workflow::BargeMethodResult;
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -379,5 +383,5 @@ TextTable operability_table(const OperabilityResult& op) {
   return t;
 }
 
-}  // namespace seastrip::io
+}  // namespace seastrip::presentation
 

@@ -11,12 +11,16 @@
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/geometry/parametric.hpp"
-#include "seastrip/io/case_file.hpp"
-#include "seastrip/io/hull_files.hpp"
+#include "seastrip/workflow/case_file.hpp"
+#include "seastrip/workflow/prepared_case.hpp"
+#include "seastrip/io/mesh_files.hpp"
+#include "seastrip/io/offset_files.hpp"
+#include "seastrip/io/text_input.hpp"
 #include "temp_dir.hpp"
 
 namespace seastrip::io {
 namespace {
+using namespace seastrip::workflow;  // NOLINT: the tests read the case layer's names unqualified
 
 using testing::TempDir;
 

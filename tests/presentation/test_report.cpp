@@ -17,8 +17,11 @@
 #include <vector>
 
 #include "seastrip/core/error.hpp"
-#include "seastrip/io/report.hpp"
-#include "seastrip/io/svg.hpp"
+#include "seastrip/presentation/report.hpp"
+#include "seastrip/presentation/svg.hpp"
+#include "seastrip/io/mesh_files.hpp"
+#include "seastrip/io/offset_files.hpp"
+#include "seastrip/io/text_input.hpp"
 #include "temp_dir.hpp"
 
 namespace {
@@ -95,10 +98,10 @@ bool has_non_finite(const XmlSummary& x) {
 }
 
 TEST(PolarPlot, CurvesRingsAndAngleLabels) {
-  io::PolarPlot p;
+  presentation::PolarPlot p;
   p.title = "limiting Hs";
   p.radial_label = "Hs [m]";
-  io::PolarCurve a{"Tp 8 s", {}, {}, "", false, false}, b{"Tp 12 s", {}, {}, "", true, false};
+  presentation::PolarCurve a{"Tp 8 s", {}, {}, "", false, false}, b{"Tp 12 s", {}, {}, "", true, false};
   for (int d = 0; d <= 180; d += 15) {
     a.angle_rad.push_back(d * std::numbers::pi / 180);
     a.radius.push_back(2.0 + std::cos(d * std::numbers::pi / 180));
@@ -106,7 +109,7 @@ TEST(PolarPlot, CurvesRingsAndAngleLabels) {
     b.radius.push_back(d == 90 ? std::nan("") : 3.3);  // a gap breaks b in two
   }
   p.curves = {a, b};
-  const std::string svg = io::polar_plot_svg(p);
+  const std::string svg = presentation::polar_plot_svg(p);
   const XmlSummary x = scan_xml(svg);
   ASSERT_TRUE(x.well_formed) << x.error;
   EXPECT_FALSE(has_non_finite(x));
@@ -123,10 +126,10 @@ TEST(PolarPlot, CurvesRingsAndAngleLabels) {
 TEST(PolarPlot, ZeroDegreesAtTheTopNinetyToTheLeft) {
   // One point at 0 deg and one at 90 deg of radius 1 with the outer ring 1:
   // the first straight above the centre, the second straight left of it.
-  io::PolarPlot p;
+  presentation::PolarPlot p;
   p.radius_max = 1.0;
   p.curves = {{"c", {0.0, std::numbers::pi / 2}, {1.0, 1.0}, "#000", false, false}};
-  const std::string svg = io::polar_plot_svg(p);
+  const std::string svg = presentation::polar_plot_svg(p);
   const std::string key = "<polyline class=\"curve\" points=\"";
   const std::size_t at = svg.find(key);
   ASSERT_NE(at, std::string::npos);
@@ -146,12 +149,12 @@ int count_of(const XmlSummary& x, const std::string& key) {
 }
 
 TEST(PlotSvg, PanelsCurvesTicksAndLegends) {
-  io::PlotPanel a{"amplitude", "omega [rad/s]", "m/m", {}, true};
+  presentation::PlotPanel a{"amplitude", "omega [rad/s]", "m/m", {}, true};
   a.series.push_back({"180 deg", {0.2, 0.6, 1.0, 1.4}, {1.0, 0.8, 0.3, 0.1}});
   a.series.push_back({"90 deg", {0.2, 0.6, 1.0, 1.4}, {1.0, std::nan(""), 0.9, 0.2}});  // broken in two
   a.series.push_back({"", {0.2, 1.4}, {0.5, 0.5}});                                     // no legend entry
-  io::PlotPanel b{"flat", "x", "y", {{"zero", {0.0, 1.0}, {0.0, 0.0}}}, false};
-  const std::string svg = io::plot_svg({a, b}, 2, "two & more");
+  presentation::PlotPanel b{"flat", "x", "y", {{"zero", {0.0, 1.0}, {0.0, 0.0}}}, false};
+  const std::string svg = presentation::plot_svg({a, b}, 2, "two & more");
   const XmlSummary x = scan_xml(svg);
   ASSERT_TRUE(x.well_formed) << x.error;
   EXPECT_FALSE(has_non_finite(x));
@@ -159,9 +162,9 @@ TEST(PlotSvg, PanelsCurvesTicksAndLegends) {
   EXPECT_EQ(count_of(x, "polyline.curve"), 5);  // 1 + 2 + 1 in a, 1 in b
   EXPECT_EQ(count_of(x, "text.legend"), 3);
   // Each axis has the ticks nice_ticks gives for its range (b's flat line: 0 +- 1 in y, x 0 to 1).
-  EXPECT_EQ(count_of(x, "text.x-tick"), static_cast<int>(io::nice_ticks(0.2, 1.4).size() + io::nice_ticks(0.0, 1.0).size()));
-  EXPECT_EQ(count_of(x, "text.y-tick"), static_cast<int>(io::nice_ticks(0.0, 1.0).size() + io::nice_ticks(-1.0, 1.0).size()));
-  const std::vector<double> ticks = io::nice_ticks(0.2, 1.4);  // steps of 0.2: nearest the 5 asked for
+  EXPECT_EQ(count_of(x, "text.x-tick"), static_cast<int>(presentation::nice_ticks(0.2, 1.4).size() + presentation::nice_ticks(0.0, 1.0).size()));
+  EXPECT_EQ(count_of(x, "text.y-tick"), static_cast<int>(presentation::nice_ticks(0.0, 1.0).size() + presentation::nice_ticks(-1.0, 1.0).size()));
+  const std::vector<double> ticks = presentation::nice_ticks(0.2, 1.4);  // steps of 0.2: nearest the 5 asked for
   ASSERT_EQ(ticks.size(), 7u);
   for (std::size_t i = 0; i < ticks.size(); ++i) EXPECT_NEAR(ticks[i], 0.2 * static_cast<double>(i + 1), 1e-12);
   EXPECT_NE(svg.find("two &amp; more"), std::string::npos);
@@ -169,8 +172,8 @@ TEST(PlotSvg, PanelsCurvesTicksAndLegends) {
 
 TEST(PlotSvg, TiedScalesDrawTrueShape) {
   // A 10 x 2 rectangle at true scale: its drawn width over height is 5.
-  io::PlotPanel p{"box", "x [m]", "z [m]", {{"box", {0, 10, 10, 0, 0}, {0, 0, 2, 2, 0}}}, false, 1.0};
-  const std::string svg = io::plot_svg({p}, 1, "", io::PlotLayout{900, 400});
+  presentation::PlotPanel p{"box", "x [m]", "z [m]", {{"box", {0, 10, 10, 0, 0}, {0, 0, 2, 2, 0}}}, false, 1.0};
+  const std::string svg = presentation::plot_svg({p}, 1, "", presentation::PlotLayout{900, 400});
   const std::string key = "class=\"curve\" points=\"";
   const std::size_t at = svg.find(key);
   ASSERT_NE(at, std::string::npos);
@@ -207,12 +210,12 @@ struct FakeRun {
 
 TEST(StandardPlots, RaoCoefficientAndSpectrumPanels) {
   const FakeRun run;
-  const auto rao = io::rao_panels(run.input, run.result);
+  const auto rao = presentation::rao_panels(run.input, run.result);
   ASSERT_EQ(rao.size(), 12u);  // amplitude and phase of six motions
   EXPECT_EQ(rao[4].series.size(), 2u);  // heave amplitude, a line per heading
   EXPECT_EQ(rao[6].y_label, "deg/m");   // roll amplitude
   EXPECT_NEAR(rao[6].series[1].y[0], std::abs(std::complex<double>(0.02, 0.01)) * 180 / std::numbers::pi, 1e-12);
-  const XmlSummary x = scan_xml(io::plot_svg(rao, 4, "RAOs"));
+  const XmlSummary x = scan_xml(presentation::plot_svg(rao, 4, "RAOs"));
   ASSERT_TRUE(x.well_formed) << x.error;
   EXPECT_FALSE(has_non_finite(x));
   EXPECT_EQ(count_of(x, "g.panel"), 12);
@@ -222,25 +225,25 @@ TEST(StandardPlots, RaoCoefficientAndSpectrumPanels) {
   for (double v : phase) breaks += std::isnan(v) ? 1 : 0;
   EXPECT_EQ(breaks, 1);
 
-  const auto coeffs = io::coefficient_panels(run.input, run.result);
+  const auto coeffs = presentation::coefficient_panels(run.input, run.result);
   ASSERT_EQ(coeffs.size(), 16u);  // A, B of six dofs and of two couplings
   EXPECT_EQ(coeffs[4].title, "heave added mass A33");
   EXPECT_EQ(coeffs[7].y_label, "B44 [kg m^2/s]");
   EXPECT_DOUBLE_EQ(coeffs[4].series[0].y[2], 1.2e6);
-  const XmlSummary xc = scan_xml(io::plot_svg(coeffs, 4, "coefficients"));
+  const XmlSummary xc = scan_xml(presentation::plot_svg(coeffs, 4, "coefficients"));
   ASSERT_TRUE(xc.well_formed) << xc.error;
   EXPECT_FALSE(has_non_finite(xc));
 
-  const auto spectra = io::response_spectrum_panels(run.input, run.result, PiersonMoskowitz{2.0, 8.0});
+  const auto spectra = presentation::response_spectrum_panels(run.input, run.result, PiersonMoskowitz{2.0, 8.0});
   ASSERT_EQ(spectra.size(), 7u);  // the wave and six motions
   // S_x = |RAO|^2 S_zeta at each frequency.
   const double s_zeta = spectra[0].series[0].y[1];
   EXPECT_NEAR(spectra[3].series[0].y[1], std::norm(run.result.motion[0][0][1](2)) * s_zeta, 1e-12 * s_zeta);
-  EXPECT_FALSE(has_non_finite(scan_xml(io::plot_svg(spectra, 4, "spectra"))));
+  EXPECT_FALSE(has_non_finite(scan_xml(presentation::plot_svg(spectra, 4, "spectra"))));
 }
 
 TEST(StandardPlots, StripLayoutAndBodyPlan) {
-  io::HullProfile profile{{-50, 0, 50}, {-5, -5, -5}, {3, 3, 3}};
+  presentation::HullProfile profile{{-50, 0, 50}, {-5, -5, -5}, {3, 3, 3}};
   std::vector<Strip> strips;
   for (int i = 0; i < 4; ++i) {
     Strip s;
@@ -249,12 +252,12 @@ TEST(StandardPlots, StripLayoutAndBodyPlan) {
     s.section.draft = 5.0;
     strips.push_back(s);
   }
-  const io::PlotPanel p = io::strip_layout_panel(profile, strips);
+  const presentation::PlotPanel p = presentation::strip_layout_panel(profile, strips);
   EXPECT_EQ(p.series[1].label, "strips (4)");
   // 100 m by 8 m: a tenth of the length needs a vertical scale of 2.
   EXPECT_DOUBLE_EQ(p.vertical_exaggeration, 2.0);
   EXPECT_NE(p.title.find("x2"), std::string::npos);
-  const XmlSummary x = scan_xml(io::plot_svg({p}, 1, "strips"));
+  const XmlSummary x = scan_xml(presentation::plot_svg({p}, 1, "strips"));
   ASSERT_TRUE(x.well_formed) << x.error;
   EXPECT_EQ(count_of(x, "polygon.curve"), 1 + 4);  // the profile and the four strips
   EXPECT_EQ(count_of(x, "circle.marker"), 4);
@@ -263,7 +266,7 @@ TEST(StandardPlots, StripLayoutAndBodyPlan) {
   WettedContour loop;
   loop.closed = true;
   loop.points = {Point2(-10, -5), Point2(10, -5), Point2(10, 3), Point2(-10, 3)};
-  const std::string bp = io::body_plan_svg({{-20.0, {loop}}, {20.0, {loop}}}, "body plan");
+  const std::string bp = presentation::body_plan_svg({{-20.0, {loop}}, {20.0, {loop}}}, "body plan");
   const XmlSummary xb = scan_xml(bp);
   ASSERT_TRUE(xb.well_formed) << xb.error;
   EXPECT_FALSE(has_non_finite(xb));

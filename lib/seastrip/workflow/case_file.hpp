@@ -15,7 +15,7 @@
 #include "seastrip/motion/roll_damping.hpp"
 #include "seastrip/operability/operability.hpp"
 
-namespace seastrip::io {
+namespace seastrip::workflow {
 
 enum class OffsetFormat { seastrip, pdstrip };
 
@@ -69,4 +69,4 @@ CaseFile read_case_file(const std::filesystem::path& path);
 // The same from text (for tests); `source` names it in messages.
 CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source);
 
-}  // namespace seastrip::io
+}  // namespace seastrip::workflow

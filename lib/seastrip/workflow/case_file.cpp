@@ -1,4 +1,4 @@
-#include "seastrip/io/case_file.hpp"
+#include "seastrip/workflow/case_file.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -11,7 +11,7 @@
 
 #include "seastrip/core/error.hpp"
 
-namespace seastrip::io {
+namespace seastrip::workflow {
 namespace {
 
 // Reads one YAML tree with the file name and dotted field path at hand for
@@ -396,4 +396,4 @@ CaseFile read_case_file(const std::filesystem::path& path) {
   return parse_case(buffer.str(), path);
 }
 
-}  // namespace seastrip::io
+}  // namespace seastrip::workflow

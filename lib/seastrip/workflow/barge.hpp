@@ -1,19 +1,17 @@
 #pragma once
 // The seed report's closed-form box barge (lib/seastrip/barge) beside the
 // strip engine on the same box: what `seastrip barge --compare` prints and the
-// HTML report shows for a case whose hull is a box. In io because it is the
-// one place that may use both the barge module and the strip chain (barge sits
-// beside the chain on core and wave only).
+// HTML report shows for a case whose hull is a box. In the workflow layer
+// because it is the one place that uses both the barge module and the strip
+// chain (barge sits beside the chain on core and wave only).
 
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "seastrip/barge/barge.hpp"
-#include "seastrip/io/hull_files.hpp"
+#include "seastrip/workflow/prepared_case.hpp"
 
-namespace seastrip::io {
+namespace seastrip::workflow {
 
 struct BargeComparisonInput {
   BargeParticulars particulars;  // depth NaN: 1.5 T for the generated box; roll_gyration NaN: 0.35 B
@@ -44,10 +42,6 @@ struct BargeComparison {
 // and the closed form over the same frequencies.
 BargeComparison compare_barge_with_strips(const BargeComparisonInput& input);
 
-// `seastrip barge --compare --format json`'s "compare" object: strips,
-// omega_range, and per method the periods, added inertias and RAO peaks
-// ({amplitude, period}) in head (heave) and beam seas (heave, roll).
-nlohmann::json barge_comparison_json(const BargeComparison& comparison);
 
 // The box a case's hull is, for the closed forms: length, breadth and depth
 // of its bounding box, the case's draft, KG and roll radius (NaN when the case
@@ -59,4 +53,4 @@ struct CaseBox {
 };
 CaseBox box_of_case(const PreparedCase& pc);
 
-}  // namespace seastrip::io
+}  // namespace seastrip::workflow

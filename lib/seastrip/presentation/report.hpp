@@ -13,23 +13,23 @@
 #include <string>
 #include <vector>
 
-#include "seastrip/io/barge_comparison.hpp"
-#include "seastrip/io/hull_files.hpp"
-#include "seastrip/io/svg.hpp"
-#include "seastrip/io/text_table.hpp"
+#include "seastrip/workflow/barge.hpp"
+#include "seastrip/workflow/prepared_case.hpp"
+#include "seastrip/presentation/svg.hpp"
+#include "seastrip/presentation/text_table.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 #include "seastrip/operability/operability.hpp"
 #include "seastrip/wave/spectrum.hpp"
 
-namespace seastrip::io {
+namespace seastrip::presentation {
 
 struct ReportInput {
-  const PreparedCase& prepared;
+  const workflow::PreparedCase& prepared;
   const SeakeepingInput& input;
   const SeakeepingResult& result;
   std::vector<BodyPlanStation> body_plan{};  // full cut loops at the strips' x
   HullProfile profile{};
-  std::optional<BargeComparison> barge{};    // the hull is a box
+  std::optional<workflow::BargeComparison> barge{};    // the hull is a box
   std::string barge_note{};                  // why there is no comparison (empty: say nothing)
   std::optional<WaveSpectrum> spectrum{};    // a sea state for the response spectra
   std::string spectrum_label{};              // e.g. "JONSWAP Hs 2 m, Tp 8 s, gamma 3.3"
@@ -47,11 +47,11 @@ std::string report_html(const ReportInput& report);
 // relative difference; positions and couplings zero to 1e-9 of the hull's
 // length, or of C33 L^2, print as 0 and get no difference), and the natural
 // periods and damping ratios of heave, roll and pitch.
-TextTable hydrostatics_table(const PreparedCase& prepared);
+TextTable hydrostatics_table(const workflow::PreparedCase& prepared);
 TextTable natural_modes_table(const SeakeepingResult& result);
 // What hydrostatics_table counts as zero for a length, a stiffness.
-double negligible_length(const PreparedCase& prepared);
-double negligible_stiffness(const PreparedCase& prepared);
+double negligible_length(const workflow::PreparedCase& prepared);
+double negligible_stiffness(const workflow::PreparedCase& prepared);
 
 // An operability criterion as the case file names it ("significant motion",
 // "mpm felt_acceleration", ...), and the whole criterion as one line with its
@@ -68,4 +68,4 @@ TextTable operability_table(const OperabilityResult& result);
 // An SVG document as an element to inline in HTML (the XML declaration dropped).
 std::string inline_svg(const std::string& svg_document);
 
-}  // namespace seastrip::io
+}  // namespace seastrip::presentation

@@ -1,4 +1,4 @@
-#include "seastrip/io/svg.hpp"
+#include "seastrip/presentation/svg.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -10,7 +10,7 @@
 #include "seastrip/core/dof.hpp"
 #include "seastrip/geometry/slicer.hpp"
 
-namespace seastrip::io {
+namespace seastrip::presentation {
 
 namespace {
 
@@ -665,4 +665,4 @@ PolarPlot operability_polar_plot(const OperabilityResult& op, const ScatterDiagr
   return plot;
 }
 
-}  // namespace seastrip::io
+}  // namespace seastrip::presentation

@@ -11,7 +11,7 @@
 #include "seastrip/operability/operability.hpp"
 #include "seastrip/wave/spectrum.hpp"
 
-namespace seastrip::io {
+namespace seastrip::presentation {
 
 struct SvgStyle {
   std::string stroke = "#1f3b73";
@@ -152,4 +152,4 @@ HullProfile hull_profile(const TriangleMesh& body_mesh, int cuts = 120);
 // Drawn to true scale unless the hull is too slender to read, then with a
 // vertical exaggeration stated in the panel title.
 PlotPanel strip_layout_panel(const HullProfile& profile, const std::vector<Strip>& strips);
-}  // namespace seastrip::io
+}  // namespace seastrip::presentation

@@ -1,8 +1,8 @@
-#include "seastrip/io/text_table.hpp"
+#include "seastrip/presentation/text_table.hpp"
 
 #include <algorithm>
 
-namespace seastrip::io {
+namespace seastrip::presentation {
 
 std::string TextTable::str() const {
   std::vector<std::size_t> width(header_.size(), 0);
@@ -61,4 +61,4 @@ std::string TextTable::csv() const {
   return out;
 }
 
-}  // namespace seastrip::io
+}  // namespace seastrip::presentation

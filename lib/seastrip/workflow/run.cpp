@@ -1,0 +1,59 @@
+#include "seastrip/workflow/run.hpp"
+
+#include <utility>
+
+namespace seastrip::workflow {
+
+std::vector<std::string> CaseRun::warnings() const {
+  std::vector<std::string> all = prepared.warnings;
+  all.insert(all.end(), result.warnings.begin(), result.warnings.end());
+  return all;
+}
+
+CaseRun run_prepared_case(PreparedCase prepared, const Progress& progress) {
+  CaseRun run;
+  run.prepared = std::move(prepared);
+  run.input = seakeeping_input(run.prepared);
+  run.model = make_section_model(run.prepared.case_file.analysis.method);
+  run.result = run_seakeeping(run.input, *run.model, progress);
+  return run;
+}
+
+CaseRun run_case(const CaseFile& case_file, const Progress& progress) {
+  return run_prepared_case(prepare_case(case_file), progress);
+}
+
+CaseRun run_case(const std::filesystem::path& case_path, const Progress& progress) {
+  return run_case(read_case_file(case_path), progress);
+}
+
+io::HydroDatabase hydro_database(const CaseRun& run, bool with_sectional) {
+  const PreparedCase& pc = run.prepared;
+  const SeakeepingInput& input = run.input;
+  const SectionModel& model = *run.model;
+  io::HydroDatabase db = io::make_database(input, run.result);
+  db.case_name = pc.case_file.name;
+  db.method = std::string(model.name());
+  for (const auto& w : pc.warnings) db.warnings.push_back(w);
+  db.added_mass_infinite_frequency = infinite_frequency_added_mass(
+      input.strips, model, input.environment, input.hydrostatics.centre_of_gravity, input.hydrostatics.displacement_mass);
+  if (with_sectional) {
+    io::SectionalTable t;
+    for (const Strip& s : input.strips) {
+      t.x.push_back(s.x);
+      t.length.push_back(s.length);
+    }
+    t.coefficients.resize(input.omega.size());
+    for (auto& row : t.coefficients) row.resize(input.strips.size());
+    for (std::size_t i = 0; i < input.strips.size(); ++i) {
+      if (input.strips[i].section.empty()) continue;
+      const auto prepared = model.prepare_section(input.strips[i].section);
+      for (std::size_t w = 0; w < input.omega.size(); ++w)
+        t.coefficients[w][i] = prepared->solve(input.omega[w], input.environment)->coefficients();
+    }
+    db.sectional = std::move(t);
+  }
+  return db;
+}
+
+}  // namespace seastrip::workflow

@@ -1,0 +1,47 @@
+#pragma once
+// Running a case: the prepared case through strip theory with its own section
+// method, and the labelled hydrodynamic database of the run that every
+// exporter reads.
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <memory>
+
+#include "seastrip/io/database.hpp"
+#include "seastrip/motion/seakeeping.hpp"
+#include "seastrip/section/section_model.hpp"
+#include "seastrip/workflow/prepared_case.hpp"
+
+namespace seastrip::workflow {
+
+// A case read, prepared and run: what `coefficients`, `rao`, `response`,
+// `operability`, `export` and the report share.
+struct CaseRun {
+  PreparedCase prepared;
+  SeakeepingInput input;
+  SeakeepingResult result;
+  std::shared_ptr<const SectionModel> model;  // the case's section method, as run
+
+  // Every warning of the preparation and the run, in that order.
+  std::vector<std::string> warnings() const;
+};
+
+// Called with (done, total) as the frequencies are solved (a progress bar).
+using Progress = SeakeepingProgress;
+
+// Reads the case file, prepares it and runs it. Throws InputError naming the
+// file and field for bad input.
+CaseRun run_case(const std::filesystem::path& case_path, const Progress& progress = {});
+// The same for a case already read (a front end that built or changed it).
+CaseRun run_case(const CaseFile& case_file, const Progress& progress = {});
+// The same for a case already prepared (the export checks its paths in between).
+CaseRun run_prepared_case(PreparedCase prepared, const Progress& progress = {});
+
+// The database of a run with the case's name, method, warnings and, through
+// the section model, the infinite-frequency added mass and the sectional
+// coefficients (one more section solve per strip and frequency:
+// `with_sectional = false` skips that).
+io::HydroDatabase hydro_database(const CaseRun& run, bool with_sectional = true);
+
+}  // namespace seastrip::workflow

@@ -1,0 +1,1 @@
+seastrip_test(test_case_file SOURCES test_case_file.cpp LINK seastrip_workflow)
