@@ -1,205 +1,13 @@
 // seastrip coefficients CASE / seastrip rao CASE: strip theory over a case's
 // frequencies, headings and speeds.
-#include <cmath>
-#include <fmt/format.h>
 #include <memory>
-#include <numbers>
 
 #include "commands.hpp"
-#include "seastrip/core/dof.hpp"
-#include "seastrip/workflow/prepared_case.hpp"
 #include "seastrip/io/staged_files.hpp"
+#include "seastrip/presentation/case_text.hpp"
 #include "seastrip/presentation/json.hpp"
-#include "seastrip/presentation/report.hpp"
-#include "seastrip/presentation/svg.hpp"
-#include "seastrip/presentation/text_table.hpp"
-#include "seastrip/section/section_model.hpp"
 
 namespace seastrip::cli {
-namespace {
-
-constexpr double deg = 180.0 / std::numbers::pi;
-
-using Run = CaseRun;
-
-std::string natural_modes_text(const SeakeepingResult& r) { return presentation::natural_modes_table(r).str(); }
-
-// The regular-wave linearisation of the viscous roll damping, per speed and
-// heading at the frequency of the largest roll, with its components as
-// fractions of critical.
-std::string roll_linearisation_text(const Run& run) {
-  const auto& c = run.prepared.case_file;
-  const auto& r = run.result;
-  if (r.roll_linearisation.empty()) return {};
-  const double critical = critical_roll_damping(r.roll, r.mass, r.stiffness);
-  std::string out = fmt::format(
-      "viscous roll damping ({}), linearised for a regular wave of amplitude {:g} m; at the largest roll:\n",
-      c.analysis.roll_damping.viscous == ViscousRollDamping::ikeda ? "Ikeda components" : "Kawahara et al. 2009",
-      c.analysis.roll_damping.wave_amplitude);
-  presentation::TextTable t({"speed", "heading", "omega", "roll [deg]", "damping ratio", "friction", "eddy", "lift",
-                   "bilge keel N", "bilge keel H", "iterations", "converged"});
-  for (std::size_t s = 0; s < r.roll_linearisation.size(); ++s)
-    for (std::size_t b = 0; b < r.roll_linearisation[s].size(); ++b) {
-      std::size_t at = 0;
-      for (std::size_t w = 0; w < r.roll_linearisation[s][b].size(); ++w)
-        if (r.roll_linearisation[s][b][w].roll_amplitude > r.roll_linearisation[s][b][at].roll_amplitude) at = w;
-      const RollLinearisation& l = r.roll_linearisation[s][b][at];
-      if (l.roll_amplitude < 1e-9) continue;  // no roll in this heading
-      const auto& k = l.components;
-      auto frac = [&](double v) { return fmt::format("{:.4f}", critical > 0.0 ? v / critical : 0.0); };
-      t.add_row({fmt::format("{:g}", c.analysis.speeds[s]), fmt::format("{:g}", c.analysis.headings_deg[b]),
-                 fmt::format("{:.4f}", c.analysis.omega[at]), fmt::format("{:.3f}", l.roll_amplitude * deg),
-                 fmt::format("{:.4f}", l.damping_ratio), frac(k.friction), frac(k.eddy), frac(k.lift),
-                 frac(k.bilge_keel_normal), frac(k.bilge_keel_hull), fmt::format("{}", l.iterations),
-                 l.converged ? "yes" : "no"});
-    }
-  out += t.str();
-  out += "(components as fractions of critical 2 sqrt((I44 + A44(omega_n)) C44); the damping ratio adds the "
-         "potential B44 at that omega)\n";
-  return out;
-}
-
-std::string rao_text(const Run& run) {
-  const auto& c = run.prepared.case_file;
-  const auto& r = run.result;
-  std::string out = fmt::format("{}: RAOs by strip theory, {} strips, {} sections; about G, per unit wave amplitude\n",
-                                c.name, run.prepared.strips.size(), c.analysis.method);
-  out += "surge is strip theory's estimate (Froude-Krylov with 5% added mass), not a strip result\n\n";
-  out += natural_modes_text(r);
-  if (r.extra_damping(3, 3) > 0.0)
-    out += fmt::format("(roll includes {:.3g} of critical linear damping from the case file)\n",
-                       c.analysis.roll_damping.critical_fraction);
-  out += roll_linearisation_text(run);
-  for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s)
-    for (std::size_t b = 0; b < c.analysis.headings_deg.size(); ++b) {
-      out += fmt::format("\nspeed {:.3g} m/s, heading {:.4g} deg (amplitude m/m or deg/m; phase deg, lead on the crest at the origin)\n",
-                         c.analysis.speeds[s], c.analysis.headings_deg[b]);
-      std::vector<std::string> header{"omega", "T [s]", "omega_e"};
-      for (auto n : kDofNames) {
-        header.push_back(std::string(n));
-        header.push_back("phase");
-      }
-      presentation::TextTable t(header);
-      for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
-        const double omega = c.analysis.omega[w];
-        std::vector<std::string> row{fmt::format("{:.4f}", omega), fmt::format("{:.2f}", 2 * std::numbers::pi / omega),
-                                     fmt::format("{:.4f}", r.encounter_frequency[s][b][w])};
-        const Vector6cd& x = r.motion[s][b][w];
-        for (int d = 0; d < 6; ++d) {
-          const double scale = is_rotation(d) ? deg : 1.0;
-          // Motions a symmetric hull cannot have in this heading come out at
-          // rounding level (1e-16); show them as zero without a phase.
-          if (std::abs(x(d)) < 1e-9) {
-            row.push_back("0");
-            row.push_back("-");
-            continue;
-          }
-          row.push_back(fmt::format("{:.4g}", std::abs(x(d)) * scale));
-          row.push_back(fmt::format("{:.1f}", std::arg(x(d)) * deg));
-        }
-        t.add_row(row);
-      }
-      out += t.str();
-    }
-  if (!c.points.empty()) {
-    // Per point the largest acceleration a lashing feels (a - g in ship axes,
-    // per metre of wave amplitude) over the frequencies, and where it occurs.
-    out += "\npoints: peak felt acceleration per unit wave amplitude [m/s^2 per m] (longitudinal, transverse, vertical) and its period\n";
-    presentation::TextTable t({"point", "speed", "heading", "a_x", "T [s]", "a_y", "T [s]", "a_z", "T [s]"});
-    for (std::size_t p = 0; p < c.points.size(); ++p)
-      for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s)
-        for (std::size_t b = 0; b < c.analysis.headings_deg.size(); ++b) {
-          std::vector<std::string> row{c.points[p].name, fmt::format("{:g}", c.analysis.speeds[s]),
-                                       fmt::format("{:g}", c.analysis.headings_deg[b])};
-          for (int k = 0; k < 3; ++k) {
-            double best = 0.0, period = 0.0;
-            for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
-              const double a = std::abs(r.points[s][b][w][p].felt_acceleration(k));
-              if (a > best) {
-                best = a;
-                period = 2 * std::numbers::pi / c.analysis.omega[w];
-              }
-            }
-            row.push_back(fmt::format("{:.4g}", best));
-            row.push_back(fmt::format("{:.2f}", period));
-          }
-          t.add_row(row);
-        }
-    out += t.str();
-  }
-  return out;
-}
-
-std::string rao_csv(const Run& run) {
-  const auto& c = run.prepared.case_file;
-  std::vector<std::string> header{"speed", "heading_deg", "omega", "omega_e"};
-  for (auto n : kDofNames) {
-    header.push_back(std::string(n) + "_amplitude");
-    header.push_back(std::string(n) + "_phase_rad");
-  }
-  // Per case point the amplitudes (per unit wave amplitude) of its motion,
-  // acceleration and felt acceleration a - g in ship axes (phases are in the JSON),
-  // and its vertical motion relative to the incident wave.
-  static constexpr const char* quantities[] = {"motion", "acceleration", "felt_acceleration"};
-  for (const auto& point : c.points) {
-    for (const char* q : quantities)
-      for (const char* axis : {"x", "y", "z"}) header.push_back(fmt::format("{}_{}_{}", point.name, q, axis));
-    header.push_back(fmt::format("{}_relative_motion", point.name));
-  }
-  presentation::TextTable t(header);
-  for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s)
-    for (std::size_t b = 0; b < c.analysis.headings_deg.size(); ++b)
-      for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
-        std::vector<std::string> row{fmt::format("{}", c.analysis.speeds[s]), fmt::format("{}", c.analysis.headings_deg[b]),
-                                     fmt::format("{}", c.analysis.omega[w]),
-                                     fmt::format("{}", run.result.encounter_frequency[s][b][w])};
-        for (int d = 0; d < 6; ++d) {
-          row.push_back(fmt::format("{}", std::abs(run.result.motion[s][b][w](d))));
-          row.push_back(fmt::format("{}", std::arg(run.result.motion[s][b][w](d))));
-        }
-        for (const PointResponse& r : run.result.points[s][b][w]) {
-          for (const Eigen::Vector3cd* v : {&r.motion, &r.acceleration, &r.felt_acceleration})
-            for (int k = 0; k < 3; ++k) row.push_back(fmt::format("{}", std::abs((*v)(k))));
-          row.push_back(fmt::format("{}", std::abs(r.relative_motion)));
-        }
-        t.add_row(row);
-      }
-  return t.csv();
-}
-
-std::string coefficients_text(const Run& run) {
-  const auto& c = run.prepared.case_file;
-  const auto& r = run.result;
-  std::string out = fmt::format("{}: added mass and damping about G by strip theory ({} sections)\n\n", c.name,
-                                c.analysis.method);
-  out += natural_modes_text(r) + "\n";
-  for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s) {
-    out += fmt::format("speed {:.3g} m/s (omega = frequency of oscillation)\n", c.analysis.speeds[s]);
-    presentation::TextTable t({"omega", "A22", "B22", "A33", "B33", "A44", "B44", "A55", "B55", "A35", "B35", "A24", "A66"});
-    for (std::size_t w = 0; w < c.analysis.omega.size(); ++w) {
-      const auto& m = r.radiation[s][w];
-      t.add_row({fmt::format("{:.4f}", c.analysis.omega[w]), fmt::format("{:.4e}", m.added_mass(1, 1)),
-                 fmt::format("{:.4e}", m.damping(1, 1)), fmt::format("{:.4e}", m.added_mass(2, 2)),
-                 fmt::format("{:.4e}", m.damping(2, 2)), fmt::format("{:.4e}", m.added_mass(3, 3)),
-                 fmt::format("{:.4e}", m.damping(3, 3)), fmt::format("{:.4e}", m.added_mass(4, 4)),
-                 fmt::format("{:.4e}", m.damping(4, 4)), fmt::format("{:.4e}", m.added_mass(2, 4)),
-                 fmt::format("{:.4e}", m.damping(2, 4)), fmt::format("{:.4e}", m.added_mass(1, 3)),
-                 fmt::format("{:.4e}", m.added_mass(5, 5))});
-    }
-    out += t.str() + "\n";
-  }
-  out += "units: A kg, kg m, kg m^2; B kg/s, kg m/s, kg m^2/s (translation, coupling, rotation)\n";
-  return out;
-}
-
-// RAO amplitude and phase per motion, one line per speed and heading (io/svg.hpp).
-std::string rao_svg(const Run& run) {
-  const auto& c = run.prepared.case_file;
-  return presentation::plot_svg(presentation::rao_panels(run.input, run.result), 4,
-                      fmt::format("{}: RAOs ({} strips, {})", c.name, run.prepared.strips.size(), c.analysis.method));
-}
-
-}  // namespace
 
 void add_rao_command(CLI::App& app) {
   struct Options {
@@ -214,14 +22,14 @@ void add_rao_command(CLI::App& app) {
     cmd->add_option("--plot", opt->plot, "Draw RAO amplitude and phase per motion and heading into this SVG");
     add_output_options(*cmd, opt->output, true);
     cmd->callback([opt] {
-      const Run r = run_case(opt->case_path);
+      const CaseRun r = run_case(opt->case_path);
       warn(r.prepared.warnings);
       warn(r.result.warnings);
-      if (!opt->plot.empty()) io::write_file_atomically(opt->plot, rao_svg(r));
+      if (!opt->plot.empty()) io::write_file_atomically(opt->plot, presentation::rao_svg(r));
       switch (opt->output.format) {
         case Format::json: emit(opt->output, to_text(presentation::rao_json(r.prepared, r.result))); break;
-        case Format::csv: emit(opt->output, rao_csv(r)); break;
-        case Format::text: emit(opt->output, rao_text(r)); break;
+        case Format::csv: emit(opt->output, presentation::rao_csv(r)); break;
+        case Format::text: emit(opt->output, presentation::rao_text(r)); break;
       }
     });
   }
@@ -231,11 +39,11 @@ void add_rao_command(CLI::App& app) {
     cmd->add_option("case", opt->case_path, "Case file (YAML)")->required();
     add_output_options(*cmd, opt->output);
     cmd->callback([opt] {
-      const Run r = run_case(opt->case_path);
+      const CaseRun r = run_case(opt->case_path);
       warn(r.prepared.warnings);
       warn(r.result.warnings);
       emit(opt->output, opt->output.format == Format::json ? to_text(presentation::coefficients_json(r.prepared, r.result))
-                                                           : coefficients_text(r));
+                                                           : presentation::coefficients_text(r));
     });
   }
 }

@@ -11,6 +11,7 @@
 #include "seastrip/io/staged_files.hpp"
 #include "seastrip/workflow/barge.hpp"
 #include "seastrip/presentation/report.hpp"
+#include "seastrip/presentation/response.hpp"
 #include "seastrip/io/scatter_file.hpp"
 
 namespace seastrip::cli {
@@ -66,7 +67,7 @@ void add_report_command(CLI::App& app) {
     }
     if (opt->sea.hs > 0.0) {
       in.spectrum = make_spectrum(opt->sea);
-      in.spectrum_label = spectrum_label(*in.spectrum);
+      in.spectrum_label = presentation::spectrum_label(*in.spectrum);
     }
     warn(in.warnings);
     io::write_file_atomically(opt->output, presentation::report_html(in));

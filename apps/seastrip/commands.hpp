@@ -39,10 +39,6 @@ struct SpectrumOptions {
 };
 void add_spectrum_options(CLI::App& command, SpectrumOptions& options, bool required);
 WaveSpectrum make_spectrum(const SpectrumOptions& options);
-// One line naming the spectrum and its parameters (Torsethaugen with its
-// wind-sea / swell split), and the same as JSON {type, hs, tp, ...}.
-std::string spectrum_label(const WaveSpectrum& spectrum);
-nlohmann::json spectrum_json(const WaveSpectrum& spectrum);
 
 // Warnings from the library go to stderr, one line each, prefixed "warning: ".
 void warn(const std::vector<std::string>& warnings);

@@ -55,33 +55,6 @@ WaveSpectrum make_spectrum(const SpectrumOptions& o) {
   return Jonswap(o.hs, o.tp, o.gamma);
 }
 
-std::string spectrum_label(const WaveSpectrum& spectrum) {
-  const double hs = significant_wave_height(spectrum);
-  if (const auto* t = std::get_if<Torsethaugen>(&spectrum))
-    return fmt::format("Torsethaugen Hs {:g} m, Tp {:g} s (wind sea Hs {:.3g} m Tp {:.3g} s gamma {:.3g}, swell Hs {:.3g} m "
-                       "Tp {:.3g} s gamma {:.3g})",
-                       hs, t->tp(), t->wind_sea().hs, t->wind_sea().tp, t->wind_sea().gamma, t->swell().hs,
-                       t->swell().tp, t->swell().gamma);
-  if (const auto* j = std::get_if<Jonswap>(&spectrum))
-    return fmt::format("JONSWAP Hs {:g} m, Tp {:g} s, gamma {:g}", hs, j->tp(), j->gamma());
-  if (const auto* p = std::get_if<PiersonMoskowitz>(&spectrum))
-    return fmt::format("Pierson-Moskowitz Hs {:g} m, Tp {:g} s", hs, p->tp);
-  return fmt::format("Hs {:g} m", hs);
-}
-
-nlohmann::json spectrum_json(const WaveSpectrum& spectrum) {
-  const double hs = significant_wave_height(spectrum);
-  if (const auto* t = std::get_if<Torsethaugen>(&spectrum)) {
-    auto part = [](const TorsethaugenPart& q) { return nlohmann::json{{"hs", q.hs}, {"tp", q.tp}, {"gamma", q.gamma}}; };
-    return {{"type", "torsethaugen"}, {"hs", hs}, {"tp", t->tp()}, {"wind_dominated", t->wind_dominated()},
-            {"wind_sea", part(t->wind_sea())}, {"swell", part(t->swell())}};
-  }
-  if (const auto* j = std::get_if<Jonswap>(&spectrum))
-    return {{"type", "jonswap"}, {"hs", hs}, {"tp", j->tp()}, {"gamma", j->gamma()}};
-  if (const auto* p = std::get_if<PiersonMoskowitz>(&spectrum)) return {{"type", "pm"}, {"hs", hs}, {"tp", p->tp}};
-  return {{"hs", hs}};
-}
-
 void warn(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "warning: " << w << '\n';
 }

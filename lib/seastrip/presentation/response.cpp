@@ -1,0 +1,193 @@
+#include "seastrip/presentation/response.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+#include <optional>
+
+#include "seastrip/core/dof.hpp"
+#include "seastrip/presentation/json.hpp"
+#include "seastrip/presentation/text_table.hpp"
+
+namespace seastrip::presentation {
+
+using workflow::PointExceedances;
+
+std::string spectrum_label(const WaveSpectrum& spectrum) {
+  const double hs = significant_wave_height(spectrum);
+  if (const auto* t = std::get_if<Torsethaugen>(&spectrum))
+    return fmt::format("Torsethaugen Hs {:g} m, Tp {:g} s (wind sea Hs {:.3g} m Tp {:.3g} s gamma {:.3g}, swell Hs {:.3g} m "
+                       "Tp {:.3g} s gamma {:.3g})",
+                       hs, t->tp(), t->wind_sea().hs, t->wind_sea().tp, t->wind_sea().gamma, t->swell().hs,
+                       t->swell().tp, t->swell().gamma);
+  if (const auto* j = std::get_if<Jonswap>(&spectrum))
+    return fmt::format("JONSWAP Hs {:g} m, Tp {:g} s, gamma {:g}", hs, j->tp(), j->gamma());
+  if (const auto* p = std::get_if<PiersonMoskowitz>(&spectrum))
+    return fmt::format("Pierson-Moskowitz Hs {:g} m, Tp {:g} s", hs, p->tp);
+  return fmt::format("Hs {:g} m", hs);
+}
+
+nlohmann::json spectrum_json(const WaveSpectrum& spectrum) {
+  const double hs = significant_wave_height(spectrum);
+  if (const auto* t = std::get_if<Torsethaugen>(&spectrum)) {
+    auto part = [](const TorsethaugenPart& q) { return nlohmann::json{{"hs", q.hs}, {"tp", q.tp}, {"gamma", q.gamma}}; };
+    return {{"type", "torsethaugen"}, {"hs", hs}, {"tp", t->tp()}, {"wind_dominated", t->wind_dominated()},
+            {"wind_sea", part(t->wind_sea())}, {"swell", part(t->swell())}};
+  }
+  if (const auto* j = std::get_if<Jonswap>(&spectrum))
+    return {{"type", "jonswap"}, {"hs", hs}, {"tp", j->tp()}, {"gamma", j->gamma()}};
+  if (const auto* p = std::get_if<PiersonMoskowitz>(&spectrum)) return {{"type", "pm"}, {"hs", hs}, {"tp", p->tp}};
+  return {{"hs", hs}};
+}
+
+nlohmann::json response_json(const workflow::CaseRun& run, const workflow::CaseResponse& response) {
+  const auto& c = run.prepared.case_file;
+  const SeaState& sea = response.sea;
+  const ShortTermResponse& r = response.statistics();
+  const auto& lin = response.linearised;
+      nlohmann::json j{{"name", c.name},
+                       {"omega", c.analysis.omega},
+                       {"speeds", c.analysis.speeds},
+                       {"headings_deg", c.analysis.headings_deg},
+                       {"spectrum", spectrum_json(sea.spectrum)},
+                       {"spreading", sea.spreading ? nlohmann::json(*sea.spreading) : nlohmann::json(nullptr)},
+                       {"duration", sea.duration},
+                       {"wave_significant_height_on_grid", r.wave_significant_height_on_grid}};
+      nlohmann::json dofs = nlohmann::json::array();
+      for (auto n : kDofNames) dofs.push_back(std::string(n));
+      j["dofs"] = dofs;
+      auto field = [&](auto get) { return nested_json<3>(r.motions, get); };
+      j["significant_amplitude"] = field([](const ResponseValue& v) { return v.statistics.significant_amplitude; });
+      j["rms"] = field([](const ResponseValue& v) { return v.statistics.rms; });
+      j["zero_crossing_period"] = field([](const ResponseValue& v) { return v.statistics.zero_crossing_period; });
+      j["most_probable_maximum"] = field([](const ResponseValue& v) { return v.most_probable_maximum; });
+      nlohmann::json points = nlohmann::json::array();
+      for (std::size_t p = 0; p < c.points.size(); ++p) {
+        // [speed][heading] of this point (the leaf picks it from the per-heading points).
+        auto axes = [&](auto member, auto get) {
+          return nested_json<2>(r.points, [&](const std::vector<PointStatistics>& at) {
+            const AxisValues& v = at[p].*member;
+            return nlohmann::json{get(v[0]), get(v[1]), get(v[2])};
+          });
+        };
+        auto sig = [](const ResponseValue& v) { return v.statistics.significant_amplitude; };
+        auto mpm = [](const ResponseValue& v) { return v.most_probable_maximum; };
+        auto relative = [&](auto get) {
+          return nested_json<2>(r.points,
+                                    [&](const std::vector<PointStatistics>& at) { return get(at[p].relative_motion); });
+        };
+        // [speed][heading] of one of the point's exceedances (null where it does not apply).
+        auto exceedance = [&](std::optional<Exceedance> PointExceedances::*which, double Exceedance::*member) {
+          nlohmann::json out = nlohmann::json::array();
+          for (const auto& per_heading : response.exceedances) {
+            nlohmann::json row = nlohmann::json::array();
+            for (const auto& at : per_heading) {
+              const std::optional<Exceedance>& e = at[p].*which;
+              row.push_back(e ? nlohmann::json((*e).*member) : nlohmann::json(nullptr));
+            }
+            out.push_back(row);
+          }
+          return out;
+        };
+        points.push_back({{"name", c.points[p].name},
+                          {"significant_relative_motion", relative(sig)},
+                          {"most_probable_maximum_relative_motion", relative(mpm)},
+                          {"deck_wetness_probability", exceedance(&PointExceedances::deck_wetness, &Exceedance::probability)},
+                          {"deck_wettings_per_hour", exceedance(&PointExceedances::deck_wetness, &Exceedance::per_hour)},
+                          {"emergence_probability", exceedance(&PointExceedances::emergence, &Exceedance::probability)},
+                          {"slamming_probability", exceedance(&PointExceedances::slamming, &Exceedance::probability)},
+                          {"slams_per_hour", exceedance(&PointExceedances::slamming, &Exceedance::per_hour)},
+                          {"significant_motion", axes(&PointStatistics::motion, sig)},
+                          {"significant_velocity", axes(&PointStatistics::velocity, sig)},
+                          {"significant_acceleration", axes(&PointStatistics::acceleration, sig)},
+                          {"significant_felt_acceleration", axes(&PointStatistics::felt_acceleration, sig)},
+                          {"most_probable_maximum_felt_acceleration", axes(&PointStatistics::felt_acceleration, mpm)}});
+      }
+      j["points"] = points;
+      j["slamming_threshold_velocity"] = response.slamming_threshold_velocity;
+      if (!lin.roll.empty()) {  // [speed][heading]: the stochastic linearisation of the viscous roll damping
+        j["roll_linearisation"] = nested_json<2>(lin.roll, roll_linearisation_json);
+      }
+      j["warnings"] = r.warnings;
+  return j;
+}
+
+std::string response_text(const workflow::CaseRun& run, const workflow::CaseResponse& response) {
+  const auto& c = run.prepared.case_file;
+  const SeakeepingInput& input = run.input;
+  const SeaState& sea = response.sea;
+  const ShortTermResponse& r = response.statistics();
+  const auto& lin = response.linearised;
+  const double deg = 180.0 / std::numbers::pi;
+    std::string out = fmt::format(
+        "{}: short-term response, {}, {}; most probable maxima in {:g} h\n"
+        "(the frequency grid holds Hs {:.3g} m of the spectrum)\n",
+        c.name, spectrum_label(sea.spectrum),
+        sea.spreading ? fmt::format("short-crested cos^2s, s = {:g}", *sea.spreading) : "long-crested",
+        sea.duration / 3600.0, r.wave_significant_height_on_grid);
+    for (std::size_t s = 0; s < c.analysis.speeds.size(); ++s)
+      for (std::size_t b = 0; b < c.analysis.headings_deg.size(); ++b) {
+        out += fmt::format("\nspeed {:g} m/s, heading {:g} deg\n", c.analysis.speeds[s], c.analysis.headings_deg[b]);
+        if (!lin.roll.empty()) {
+          const RollLinearisation& l = lin.roll[s][b];
+          out += fmt::format("viscous roll damping linearised for this sea: damping ratio {:.4f} at omega_n {:.4f} "
+                             "rad/s (RMS roll velocity {:.3g} deg/s), {} iterations, {}\n",
+                             l.damping_ratio, l.frequency, l.roll_velocity_rms * deg, l.iterations,
+                             l.converged ? "converged" : "NOT converged");
+        }
+        TextTable t({"motion", "significant amplitude", "rms", "Tz [s]", "most probable max", "unit"});
+        for (int d = 0; d < 6; ++d) {
+          const ResponseValue& v = r.motions[s][b][static_cast<std::size_t>(d)];
+          const double k = is_rotation(d) ? deg : 1.0;
+          if (v.statistics.rms < 1e-9) {  // a motion this heading cannot excite: rounding noise
+            t.add_row({std::string(kDofNames[d]), "0", "0", "-", "0", is_rotation(d) ? "deg" : "m"});
+            continue;
+          }
+          t.add_row({std::string(kDofNames[d]), fmt::format("{:.4g}", v.statistics.significant_amplitude * k),
+                     fmt::format("{:.4g}", v.statistics.rms * k),
+                     v.statistics.rms > 1e-12 ? fmt::format("{:.2f}", v.statistics.zero_crossing_period) : "-",
+                     fmt::format("{:.4g}", v.most_probable_maximum * k), is_rotation(d) ? "deg" : "m"});
+        }
+        for (std::size_t p = 0; p < c.points.size(); ++p) {
+          const PointStatistics& ps = r.points[s][b][p];
+          const char* axis[3] = {"x", "y", "z"};
+          for (int k = 0; k < 3; ++k) {
+            const ResponseValue& v = ps.felt_acceleration[static_cast<std::size_t>(k)];
+            if (v.statistics.rms < 1e-9) {
+              t.add_row({fmt::format("{}: felt a_{}", c.points[p].name, axis[k]), "0", "0", "-", "0", "m/s2"});
+              continue;
+            }
+            t.add_row({fmt::format("{}: felt a_{}", c.points[p].name, axis[k]),
+                       fmt::format("{:.4g}", v.statistics.significant_amplitude), fmt::format("{:.4g}", v.statistics.rms),
+                       v.statistics.rms > 1e-12 ? fmt::format("{:.2f}", v.statistics.zero_crossing_period) : "-",
+                       fmt::format("{:.4g}", v.most_probable_maximum), "m/s2"});
+          }
+        }
+        out += t.str();
+        if (!c.points.empty()) {
+          TextTable w({"point", "z [m]", "relative motion signif. [m]", "Tz [s]", "most probable max [m]",
+                           "P(deck wet)", "wet per hour", "P(emerge)", "P(slam)", "slams per hour"});
+          auto cell = [](const std::optional<Exceedance>& e, bool per_hour) {
+            return e ? fmt::format("{:.3g}", per_hour ? e->per_hour : e->probability) : std::string("-");
+          };
+          for (std::size_t p = 0; p < c.points.size(); ++p) {
+            const ResponseValue& v = r.points[s][b][p].relative_motion;
+            const PointExceedances& e = response.exceedances[s][b][p];
+            const auto &wet = e.deck_wetness, &out_of_water = e.emergence, &slams = e.slamming;
+            w.add_row({c.points[p].name, fmt::format("{:.3g}", input.points[p].z()),
+                       fmt::format("{:.4g}", v.statistics.significant_amplitude),
+                       v.statistics.rms > 1e-12 ? fmt::format("{:.2f}", v.statistics.zero_crossing_period) : "-",
+                       fmt::format("{:.4g}", v.most_probable_maximum), cell(wet, false), cell(wet, true),
+                       cell(out_of_water, false), cell(slams, false), cell(slams, true)});
+          }
+          out += fmt::format(
+              "relative vertical motion to the incident wave (no swell-up); per oscillation: deck wetness at points above "
+              "the waterline, emergence and slamming (Ochi 1964, threshold {:.3g} m/s) at points below it\n",
+              response.slamming_threshold_velocity) +
+                 w.str();
+        }
+      }
+  return out;
+}
+
+}  // namespace seastrip::presentation

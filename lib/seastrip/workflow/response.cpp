@@ -1,0 +1,42 @@
+#include "seastrip/workflow/response.hpp"
+
+#include "seastrip/geometry/section.hpp"
+
+namespace seastrip::workflow {
+
+CaseResponse short_term_response(const CaseRun& run, const SeaState& sea) {
+  const SeakeepingInput& input = run.input;
+  CaseResponse out;
+  out.sea = sea;
+  // With viscous roll damping the RAOs are solved again with the damping
+  // linearised for this sea (stochastic, RMS roll velocity).
+  out.linearised = short_term_response_linearised(input, run.result, sea);
+  const ShortTermResponse& r = out.linearised.response;
+  out.slamming_threshold_velocity = ochi_threshold_velocity(waterline_length(input.strips), input.environment.g);
+  out.exceedances.resize(r.points.size());
+  for (std::size_t s = 0; s < r.points.size(); ++s) {
+    out.exceedances[s].resize(r.points[s].size());
+    for (std::size_t b = 0; b < r.points[s].size(); ++b)
+      for (std::size_t p = 0; p < r.points[s][b].size(); ++p) {
+        const ResponseStatistics& relative = r.points[s][b][p].relative_motion.statistics;
+        const double z = input.points[p].z();
+        PointExceedances e;
+        // Above the calm waterline (z > 0 in the body frame) the point's height
+        // is its freeboard f, and green water comes aboard when the relative
+        // motion s = z_P - zeta falls below -f.
+        if (z > 0.0) e.deck_wetness = amplitude_exceedance(z, relative);
+        // Below it (a point of the bottom, e.g. the forefoot): its emergence and
+        // Ochi's slamming, with the threshold velocity for the waterline length.
+        if (-z > 0.0) {
+          e.emergence = amplitude_exceedance(-z, relative);
+          e.slamming = slamming(-z, out.slamming_threshold_velocity, relative);
+        }
+        out.exceedances[s][b].push_back(e);
+      }
+  }
+  out.warnings = run.warnings();
+  out.warnings.insert(out.warnings.end(), r.warnings.begin(), r.warnings.end());
+  return out;
+}
+
+}  // namespace seastrip::workflow

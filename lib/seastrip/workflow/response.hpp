@@ -1,0 +1,38 @@
+#pragma once
+// A case's short-term response in one sea state: the statistics of the
+// motions and of the case's points (with the viscous roll damping linearised
+// for the sea where the case has it), and per point the exceedances a
+// seakeeping assessment asks of the relative motion: deck wetness at points
+// above the calm waterline, emergence and Ochi's (1964) slamming at points
+// below it (docs/references.md#ochi1964).
+
+#include <optional>
+#include <vector>
+
+#include "seastrip/motion/response.hpp"
+#include "seastrip/wave/statistics.hpp"
+#include "seastrip/workflow/run.hpp"
+
+namespace seastrip::workflow {
+
+// One point's exceedances; each is empty where it does not apply (deck
+// wetness below the waterline, emergence and slamming above it, nothing on it).
+struct PointExceedances {
+  std::optional<Exceedance> deck_wetness, emergence, slamming;
+};
+
+struct CaseResponse {
+  SeaState sea;
+  LinearisedShortTermResponse linearised;  // .response: the statistics; .roll: the linearisation per speed, heading
+  // [speed][heading][point]
+  std::vector<std::vector<std::vector<PointExceedances>>> exceedances;
+  double slamming_threshold_velocity = 0.0;  // Ochi's 0.093 sqrt(g L), L the waterline length [m/s]
+
+  const ShortTermResponse& statistics() const noexcept { return linearised.response; }
+  // Every warning of the run and of the response, in that order.
+  std::vector<std::string> warnings;
+};
+
+CaseResponse short_term_response(const CaseRun& run, const SeaState& sea);
+
+}  // namespace seastrip::workflow
