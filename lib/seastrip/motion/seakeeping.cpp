@@ -58,8 +58,16 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const SectionModel& m
   if (in.omega.empty() || in.headings.empty() || in.speeds.empty())
     throw Error("a seakeeping run needs at least one frequency, heading and speed");
   const Hydrostatics& h = in.hydrostatics;
+  const StripTheory strips(in.strips, model, in.environment, h.centre_of_gravity, h.displacement_mass);
+  return run_seakeeping(in, strips, progress);
+}
+
+SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& strips,
+                                const SeakeepingProgress& progress) {
+  if (in.omega.empty() || in.headings.empty() || in.speeds.empty())
+    throw Error("a seakeeping run needs at least one frequency, heading and speed");
+  const Hydrostatics& h = in.hydrostatics;
   const Eigen::Vector3d cog = h.centre_of_gravity;
-  const StripTheory strips(in.strips, model, in.environment, cog, h.displacement_mass);
 
   SeakeepingResult out;
   out.mass = rigid_body_mass_matrix(h.mass, in.gyration);

@@ -83,4 +83,11 @@ double roll_damping_ratio(const SeakeepingResult& result, const RadiationMatrice
 SeakeepingResult run_seakeeping(const SeakeepingInput& input, const SectionModel& model,
                                 const SeakeepingProgress& progress = {});
 
+// The same run on strip theory made by the caller (from input.strips, the
+// environment, G and the displacement of input.hydrostatics), who keeps it
+// afterwards: its cached section solutions then serve a second pass over the
+// run's frequencies (the mean wave forces) without solving the sections again.
+SeakeepingResult run_seakeeping(const SeakeepingInput& input, const StripTheory& strips,
+                                const SeakeepingProgress& progress = {});
+
 }  // namespace seastrip

@@ -343,6 +343,21 @@ RadiationMatrices StripTheory::radiation(double encounter_frequency, double spee
   return out;
 }
 
+StripTheory::SectionSolutionsAt StripTheory::section_solutions(double encounter_frequency, double speed) const {
+  const double w = speed == 0.0 ? std::abs(encounter_frequency) : solve_frequency(encounter_frequency);
+  if (!(w > 0.0)) throw Error(fmt::format("frequency of oscillation must be positive, got {}", encounter_frequency));
+  const Stencil st = speed == 0.0 ? Stencil{1, {w, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}} : encounter_stencil(w);
+  SectionSolutionsAt out;
+  out.count = st.count;
+  for (int a = 0; a < st.count; ++a) {
+    const auto i = static_cast<std::size_t>(a);
+    out.weight[i] = st.weight[i];
+    out.frequency[i] = st.node[i];
+    out.solutions[i] = &sections_at(st.node[i]).solutions;
+  }
+  return out;
+}
+
 RadiationMatrices StripTheory::radiation_solved_at(double w, double speed) const {
   RadiationMatrices out;
   out.encounter_frequency = out.solved_frequency = w;

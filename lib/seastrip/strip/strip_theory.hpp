@@ -95,6 +95,21 @@ class StripTheory {
   // The |omega_e| the sections are solved at for a given encounter frequency.
   double solve_frequency(double encounter_frequency) const;
 
+  // The per-strip section solutions behind radiation(encounter_frequency,
+  // speed) and excitation(): at zero speed those of the frequency itself (one
+  // set, weight 1); at forward speed those of the encounter-frequency grid
+  // nodes with the Lagrange weights radiation() interpolates with, so a
+  // quantity q of the sections is sum_a weight[a] q(set[a]). Cached, so a
+  // second pass over a run's frequencies (mean wave forces) solves nothing new.
+  struct SectionSolutionsAt {
+    int count = 1;
+    std::array<double, 4> weight{1.0, 0.0, 0.0, 0.0};
+    std::array<double, 4> frequency{};  // the nodes' frequencies of oscillation
+    // Per strip; null for empty strips. Strips with the same section share one.
+    std::array<const std::vector<std::shared_ptr<const SectionSolution>>*, 4> solutions{};
+  };
+  SectionSolutionsAt section_solutions(double encounter_frequency, double speed) const;
+
   // Warnings the section model gave (Lewis fits, convergence), once each.
   std::vector<std::string> warnings() const;
 

@@ -1,0 +1,1 @@
+seastrip_module(drift SOURCES scattering.cpp mean_drift.cpp sea.cpp DEPENDS seastrip_motion)
