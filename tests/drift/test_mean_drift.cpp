@@ -1,1 +1,117 @@
+// Mean wave forces on a box barge (100 x 20 x 5 m, close-fit strips) against
+// what a box must give: Faltinsen's short-wave asymptote in closed form (a
+// flat bow meets head waves at normal incidence, the sides parallel to them),
+// full reflection of short beam waves and none of long ones, signs and
+// mirror symmetry, and the combination the options ask for.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "box_run.hpp"
+#include "seastrip/drift/scattering.hpp"
+
+namespace seastrip {
+namespace {
+
+using drift_test::BoxRun;
+using drift_test::pi;
+
+const Environment env{};
+double half_rho_g() { return 0.5 * env.rho * env.g; }
+
+TEST(MeanDrift, ShortWaveAsymptoteOfABoxInClosedForm) {
+  // alpha_d (1/2) rho g B against the bow in head seas, (1/2) rho g L on the
+  // weather side in beam seas, nothing else (G at mid-length: no yaw).
+  const BoxRun run(100.0, 20.0, 5.0, 5.0, {0.6, 1.2, 2.0}, {pi, 0.5 * pi}, {0.0});
+  for (std::size_t w = 0; w < run.input.omega.size(); ++w) {
+    const double k = run.input.omega[w] * run.input.omega[w] / env.g;
+    const double alpha = barrier_reflection_energy(k * 5.0);
+    const MeanDriftParts& head = run.drift.parts[0][0][w];
+    const MeanDriftParts& beam = run.drift.parts[0][1][w];
+    EXPECT_NEAR(head.draft_factor, alpha, 1e-15);
+    EXPECT_NEAR(head.short_wave_force.surge, -alpha * half_rho_g() * 20.0, 1e-9 * half_rho_g() * 20.0);
+    EXPECT_NEAR(head.short_wave, alpha * half_rho_g() * 20.0, 1e-9 * half_rho_g() * 20.0);
+    EXPECT_NEAR(head.short_wave_force.sway, 0.0, 1e-9 * half_rho_g());
+    EXPECT_NEAR(beam.short_wave_force.sway, alpha * half_rho_g() * 100.0, 1e-9 * half_rho_g() * 100.0);
+    EXPECT_NEAR(beam.short_wave_force.surge, 0.0, 1e-9 * half_rho_g());
+    EXPECT_NEAR(beam.short_wave_force.yaw, 0.0, 1e-6 * half_rho_g() * 100.0 * 50.0);
+  }
+}
+
+TEST(MeanDrift, BeamSeaDriftOfABoxFromFullToNoReflection) {
+  // Far-field (strip momentum balance) sway drift per unit length in beam seas,
+  // freely floating: (1/2) rho g in short waves (lambda = 9.8 m, KT = 3.2),
+  // -> 0 in long ones (lambda = 1540 m). In between the box's roll and heave
+  // resonances let part of the wave through.
+  // At omega 2.5 (KT 3.2) the default 32 panels no longer resolve the heave
+  // wave (SectionScattering::resolved) and the strips take the asymptote;
+  // at 1.6 (KT 1.3) the far field itself gives it.
+  const BoxRun run(100.0, 20.0, 5.0, 5.0, {0.2, 0.4, 1.6, 2.5}, {0.5 * pi, 1.5 * pi}, {0.0});
+  auto per_length = [&](std::size_t w) { return run.drift.force[0][0][w].sway / 100.0 / half_rho_g(); };
+  std::printf("box beam seas: sway drift / (rho g L / 2) = %.4f (omega 2.5, %d strips by the asymptote), %.4f "
+              "(1.6, %d), %.4f (0.4), %.2e (0.2)\n",
+              per_length(3), run.drift.parts[0][0][3].unresolved_sections, per_length(2),
+              run.drift.parts[0][0][2].unresolved_sections, per_length(1), per_length(0));
+  EXPECT_EQ(run.drift.parts[0][0][2].unresolved_sections, 0);
+  // The fixed box reflects 0.9999 of the energy there; free, its motions' waves
+  // let 8% through: 0.918, as the freely floating 2D section of
+  // test_scattering.cpp gives at this frequency (0.919, its G also on the
+  // waterline, its roll inertia a little smaller).
+  EXPECT_NEAR(per_length(2), 0.919, 0.01);
+  EXPECT_GT(std::norm(beam_sea_scattering(dynamic_cast<const CloseFitSolution&>(
+                          *(*run.strips->section_solutions(1.6, 0.0).solutions[0])[20]), env.rho)
+                          .reflection),
+            0.999);
+  EXPECT_NEAR(per_length(3), 1.0, 0.01);
+  EXPECT_LT(std::abs(per_length(0)), 1e-3);
+  for (std::size_t w = 0; w < 4; ++w) {
+    // Waves towards -y (270 deg) push the other way, by as much; no surge from
+    // the far field, and the yaw moment of a fore-aft symmetric box about
+    // mid-length is zero.
+    EXPECT_NEAR(run.drift.force[0][1][w].sway, -run.drift.force[0][0][w].sway,
+                1e-9 * std::abs(run.drift.force[0][0][w].sway) + 1e-9);
+    EXPECT_GE(run.drift.force[0][0][w].sway, 0.0);
+    EXPECT_NEAR(run.drift.parts[0][0][w].far_field.surge, 0.0, 0.0);
+    EXPECT_NEAR(run.drift.force[0][0][w].yaw, 0.0, 1e-6 * std::abs(run.drift.force[0][0][w].sway) * 50.0 + 1e-6);
+    EXPECT_TRUE(run.drift.parts[0][0][w].far_field_available);
+  }
+}
+
+TEST(MeanDrift, HeadSeasAddedResistanceIsPositiveAndVanishesInLongWaves) {
+  std::vector<double> omega;
+  for (double w = 0.15; w <= 2.0; w += 0.05) omega.push_back(w);
+  const BoxRun run(100.0, 20.0, 5.0, 5.0, omega, {pi}, {0.0, 5.0});
+  for (std::size_t s = 0; s < 2; ++s)
+    for (std::size_t w = 0; w < omega.size(); ++w) {
+      const MeanDriftParts& p = run.drift.parts[s][0][w];
+      EXPECT_GE(p.gerritsma_beukelman, 0.0) << "U " << run.input.speeds[s] << " omega " << omega[w];
+      EXPECT_GE(p.short_wave, 0.0);
+      // The combined surge force: minus (GB + short-wave part).
+      EXPECT_DOUBLE_EQ(run.drift.force[s][0][w].surge, -(p.gerritsma_beukelman + p.short_wave));
+      EXPECT_DOUBLE_EQ(run.drift.added_resistance(s, 0, w), p.gerritsma_beukelman + p.short_wave);
+      // No sway or yaw in head seas on a symmetric hull.
+      EXPECT_NEAR(run.drift.force[s][0][w].sway, 0.0, 1e-9);  // sin(pi) = 1.2e-16, not 0
+    }
+  // lambda = 2740 m (27 L): below 1e-3 of the short-wave bow force (1/2) rho g B.
+  for (std::size_t s = 0; s < 2; ++s) {
+    const double r = run.drift.added_resistance(s, 0, 0);
+    std::printf("box head seas U = %.0f: R_aw at lambda/L = 27: %.3e of rho g B / 2\n", run.input.speeds[s],
+                r / (half_rho_g() * 20.0));
+    EXPECT_LT(r, 1e-3 * half_rho_g() * 20.0);
+  }
+}
+
+TEST(MeanDrift, SalvesenOptionAndNoCorrection) {
+  MeanDriftOptions o;
+  o.added_resistance = AddedResistanceMethod::salvesen;
+  o.short_wave_correction = false;
+  const BoxRun run(100.0, 20.0, 5.0, 5.0, {0.5, 0.8, 1.2}, {pi}, {3.0}, 40, o);
+  for (std::size_t w = 0; w < 3; ++w) {
+    EXPECT_DOUBLE_EQ(run.drift.force[0][0][w].surge, -run.drift.parts[0][0][w].salvesen);
+    EXPECT_GE(run.drift.parts[0][0][w].salvesen_diffraction, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace seastrip

@@ -166,9 +166,13 @@ MeanDriftResult mean_drift(const SeakeepingInput& in, const SeakeepingResult& r,
         // and b'_33 = b_33 - U da_33/dx. With a_33 constant over each strip
         // (as strip theory integrates it) the derivative is a jump at every
         // strip end, so U int a_33' |V|^2 dx is U a_33 (|V|^2 at the strip's
-        // aft end - at its fore end), summed: that keeps the ends (a transom)
-        // in, as STF's end terms do.
+        // aft end - at its fore end), summed, but for the rise from zero at
+        // the aft end of the hull: a transom's flow leaves it clear (STF's
+        // end terms take the transom's a_33 with the opposite sign, +U a_33^A
+        // in B33), and a pointed stern has a_33 -> 0 there anyway. The bow's
+        // drop to zero stays in: that is where the term's energy comes from.
         double gb = 0.0, r7 = 0.0;
+        bool first = true;
         for (std::size_t i = 0; i < st.size(); ++i) {
           const Strip& strip = st[i];
           if (strip.section.empty() || !(*at.solutions[0])[i]) continue;
@@ -183,8 +187,9 @@ MeanDriftResult mean_drift(const SeakeepingInput& in, const SeakeepingResult& r,
             return I * we * (Xs(heave) - xi * Xs(pitch)) + U * Xs(pitch) - I * omega * kappa * zeta;
           };
           const double h = strip.length;
-          gb += b33 * h * std::norm(V(strip.x)) -
-                U * a33 * (std::norm(V(strip.x - 0.5 * h)) - std::norm(V(strip.x + 0.5 * h)));
+          gb += b33 * h * std::norm(V(strip.x)) + U * a33 * std::norm(V(strip.x + 0.5 * h));
+          if (!first) gb -= U * a33 * std::norm(V(strip.x - 0.5 * h));
+          first = false;
           r7 += b33 * h * kappa * kappa;
         }
         p.gerritsma_beukelman = -k * cb / (2.0 * w_abs) * gb;

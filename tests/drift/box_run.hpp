@@ -1,0 +1,50 @@
+#pragma once
+// A box barge run through the library (no case file): the strips, the
+// seakeeping run on a StripTheory kept for the mean forces, and the forces.
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "seastrip/drift/mean_drift.hpp"
+#include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/geometry/parametric.hpp"
+#include "seastrip/geometry/slicer.hpp"
+
+namespace drift_test {
+
+using namespace seastrip;
+inline constexpr double pi = std::numbers::pi;
+
+struct BoxRun {
+  double L, B, T;
+  std::unique_ptr<SectionModel> model;
+  SeakeepingInput input;
+  std::unique_ptr<StripTheory> strips;
+  SeakeepingResult result;
+  MeanDriftResult drift;
+
+  BoxRun(double length, double breadth, double draft, double kg, std::vector<double> omega,
+         std::vector<double> headings, std::vector<double> speeds, int n_strips = 40,
+         MeanDriftOptions options = {})
+      : L(length), B(breadth), T(draft), model(make_section_model("closefit")) {
+    LoadingCondition lc;
+    lc.draft = T;
+    lc.kg = kg;
+    lc.gyration = {0.35 * B, 0.25 * L, 0.25 * L};
+    const FloatingHull hull = place_in_body_frame(box_barge(L, B, 2.0 * T), lc);
+    input.strips = MeshSlicer(hull.mesh).strips({n_strips, StripSpacing::uniform});
+    input.hydrostatics = evaluate_hydrostatics(integrate_wetted_mesh(hull.mesh), lc, hull.z_keel, input.environment);
+    input.gyration = lc.gyration;
+    input.omega = std::move(omega);
+    input.headings = std::move(headings);
+    input.speeds = std::move(speeds);
+    input.roll_damping.critical_fraction = 0.05;
+    const Hydrostatics& h = input.hydrostatics;
+    strips = std::make_unique<StripTheory>(input.strips, *model, input.environment, h.centre_of_gravity,
+                                           h.displacement_mass);
+    result = run_seakeeping(input, *strips);
+    drift = mean_drift(input, result, *strips, options);
+  }
+};
+
+}  // namespace drift_test
