@@ -1,1 +1,218 @@
+// Mean wave forces against published measurements and physical limits:
+//  - Journee (1992), TU Delft report 0909: measured added resistance of the
+//    Wigley hulls I, III and IV in head waves at Fn 0.2-0.4, as the peak
+//    sigma_aw = R_aw / (rho g zeta_a^2 B^2 / L) over the wave lengths (the only
+//    form of Table 8 in the public transcription: tests/data/wigley/
+//    journee1992_added_resistance_peaks.csv says where each number is from).
+//    The methods side by side: Gerritsma-Beukelman (GB), Salvesen, and each with
+//    the short-wave (Faltinsen x Ursell) part. What strip theory is known to
+//    do here: its radiated-energy methods overshoot the measured peak at Fn
+//    0.3-0.4 two- to six-fold (Journee's own strip codes in report 0909 and
+//    his MARIND 2001 paper "Discrepancies in hydrodynamic coefficients of
+//    Wigley hull forms"; risingtideresearch/michell's GB 1.9-6.2x), because
+//    the pitch damping at speed grows with U^2 where the tank shows none and
+//    2D sections cannot radiate forward; at Fn 0.2 they are near the tank.
+//    The bounds below are the ratios this code had when the test was written
+//    (printed) with a margin: a regression guard on a documented behaviour, not
+//    a claim of what strip theory can do.
+//  - Energy consistency: R_aw >= 0 in head seas at every frequency, -> 0 as
+//    lambda / L -> infinity.
+//  - The North Sea barge (91.44 x 27.43 x 4.0 m) in beam seas: the sway
+//    drift per zeta_a^2 at lambda = 50, 100, 200 m, between the limits of no
+//    reflection and full reflection of a wall-sided hull, (1/2) rho g L.
+//  No added-resistance measurement of a ship hull (the S-175 of
+//  shared/reference/ships has offsets, VERES RAOs and measured motions, no
+//  added resistance) was found in the sources at hand.
 #include <gtest/gtest.h>
+
+#include "reference_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "box_run.hpp"
+#include "seastrip/drift/scattering.hpp"
+
+namespace seastrip {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double L = 3.0, g = 9.81, rho = 1000.0;
+
+double wave_frequency(double lambda_over_l) { return std::sqrt(2.0 * pi * g / (lambda_over_l * L)); }
+
+struct WigleyRun {
+  std::string name;
+  double breadth = 0.0;
+  std::vector<double> froude, lambda;
+  SeakeepingInput input;
+  std::unique_ptr<SectionModel> model = make_section_model("closefit");
+  std::unique_ptr<StripTheory> strips;
+  SeakeepingResult result;
+  MeanDriftResult drift;
+
+  // sigma_aw of a method at speed s, wave index w (lambda ordered as `lambda`).
+  double sigma(double r_aw) const { return r_aw / (rho * g * breadth * breadth / L); }
+};
+
+// The hulls as test_wigley_validation builds them (report section 2; KG of
+// III and IV from the report as OpenHull reads it, I assumed 0.11 m).
+std::unique_ptr<WigleyRun> wigley(const std::string& name, WigleyForm form, double breadth, double kg,
+                                  std::vector<double> froude) {
+  auto r = std::make_unique<WigleyRun>();
+  r->name = name;
+  r->breadth = breadth;
+  r->froude = std::move(froude);
+  WigleyParameters p;
+  p.form = form;
+  p.length = L;
+  p.breadth = breadth;
+  p.draft = 0.1875;
+  p.depth = 0.25;
+  p.stations = 80;
+  p.waterlines = 24;
+  LoadingCondition lc;
+  lc.draft = p.draft;
+  lc.kg = kg;
+  lc.gyration = {0.4 * breadth, 0.75, 0.75};
+  r->input.environment.rho = rho;
+  r->input.environment.g = g;
+  const FloatingHull hull = place_in_body_frame(wigley_hull(p), lc);
+  r->input.strips = MeshSlicer(hull.mesh).strips({40, StripSpacing::uniform});
+  r->input.hydrostatics =
+      evaluate_hydrostatics(integrate_wetted_mesh(hull.mesh), lc, hull.z_keel, r->input.environment);
+  r->input.gyration = lc.gyration;
+  r->input.headings = {pi};
+  for (double fn : r->froude) r->input.speeds.push_back(fn * std::sqrt(g * L));
+  // lambda / L 0.3 .. 3 every 0.05, and 10, 20 for the long-wave limit; the
+  // frequencies in increasing order.
+  for (int i = 60; i >= 6; --i) r->lambda.push_back(0.05 * i);
+  r->lambda.insert(r->lambda.begin(), {20.0, 10.0});
+  for (double lam : r->lambda) r->input.omega.push_back(wave_frequency(lam));
+  const Hydrostatics& h = r->input.hydrostatics;
+  r->strips = std::make_unique<StripTheory>(r->input.strips, *r->model, r->input.environment, h.centre_of_gravity,
+                                            h.displacement_mass);
+  r->result = run_seakeeping(r->input, *r->strips);
+  r->drift = mean_drift(r->input, r->result, *r->strips);
+  return r;
+}
+
+const WigleyRun& run(const std::string& name) {
+  static const auto i = wigley("I", WigleyForm::journee_1, 0.3, 0.11, {0.2, 0.3, 0.4});
+  static const auto iii = wigley("III", WigleyForm::journee_3, 0.3, 0.170, {0.2, 0.3, 0.4});
+  static const auto iv = wigley("IV", WigleyForm::journee_4, 0.6, 0.1875, {0.2, 0.3});
+  return name == "I" ? *i : name == "III" ? *iii : *iv;
+}
+
+struct Peaks {
+  double gb = 0, gb_sw = 0, salvesen = 0, salvesen_sw = 0, at_lambda = 0;
+};
+
+Peaks peaks(const WigleyRun& r, std::size_t s) {
+  Peaks p;
+  for (std::size_t w = 0; w < r.lambda.size(); ++w) {
+    if (r.lambda[w] > 3.0) continue;
+    const MeanDriftParts& q = r.drift.parts[s][0][w];
+    if (r.sigma(q.gerritsma_beukelman) > p.gb) p.gb = r.sigma(q.gerritsma_beukelman), p.at_lambda = r.lambda[w];
+    p.gb_sw = std::max(p.gb_sw, r.sigma(q.gerritsma_beukelman + q.short_wave));
+    p.salvesen = std::max(p.salvesen, r.sigma(q.salvesen));
+    p.salvesen_sw = std::max(p.salvesen_sw, r.sigma(q.salvesen + q.short_wave));
+  }
+  return p;
+}
+
+TEST(WigleyAddedResistance, PeaksAgainstJourneesTank) {
+  const test::Table t = test::read_table("wigley/journee1992_added_resistance_peaks.csv");
+  std::printf("Wigley head waves, peak sigma_aw over lambda/L 0.3..3: measured | GB (lambda/L) | GB+short | "
+              "Salvesen | Salvesen+short | michell GB, Maruo\n");
+  double sum_sq_gb = 0.0, sum_sq_sv = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const std::string hull = t.rows[i][t.column("hull")];
+    const double fn = t.number(i, "Fn"), measured = t.number(i, "sigma_aw_peak");
+    const WigleyRun& r = run(hull);
+    const auto s = static_cast<std::size_t>(std::find_if(r.froude.begin(), r.froude.end(),
+                                                         [&](double f) { return std::abs(f - fn) < 1e-9; }) -
+                                            r.froude.begin());
+    ASSERT_LT(s, r.froude.size());
+    const Peaks p = peaks(r, s);
+    std::printf("  %-3s Fn %.1f: %5.1f | %5.1f (%.2f) | %5.1f | %5.1f | %5.1f | %5.1f, %5.1f   ratios GB %.2f, "
+                "Salvesen %.2f\n",
+                hull.c_str(), fn, measured, p.gb, p.at_lambda, p.gb_sw, p.salvesen, p.salvesen_sw,
+                t.number(i, "gb_michell"), t.number(i, "maruo_michell"), p.gb_sw / measured,
+                p.salvesen_sw / measured);
+    sum_sq_gb += std::pow(std::log(p.gb_sw / measured), 2);
+    sum_sq_sv += std::pow(std::log(p.salvesen_sw / measured), 2);
+    ++n;
+    // Regression guard (see the header): the combined GB peak within 0.5..7
+    // times the tank's (strip theory's known overshoot at speed), positive
+    // and finite.
+    EXPECT_GT(p.gb_sw, 0.5 * measured) << hull << " Fn " << fn;
+    EXPECT_LT(p.gb_sw, 7.0 * measured) << hull << " Fn " << fn;
+    EXPECT_GT(p.salvesen_sw, 0.0);
+  }
+  std::printf("  RMS of ln(peak ratio): GB+short %.2f (factor %.2f), Salvesen+short %.2f (factor %.2f)\n",
+              std::sqrt(sum_sq_gb / n), std::exp(std::sqrt(sum_sq_gb / n)), std::sqrt(sum_sq_sv / n),
+              std::exp(std::sqrt(sum_sq_sv / n)));
+}
+
+TEST(WigleyAddedResistance, PositiveInHeadSeasAndVanishingInLongWaves) {
+  for (const char* name : {"I", "III", "IV"}) {
+    const WigleyRun& r = run(name);
+    for (std::size_t s = 0; s < r.froude.size(); ++s) {
+      const Peaks p = peaks(r, s);
+      // GB's b'_33 = b_33 - U da_33/dx is negative over the aft body at speed
+      // (a_33 grows aftwards there), so its integrand is not positive-definite:
+      // in long waves, where every term is small, the sum comes out of either
+      // sign at the 1e-4-of-the-peak level (-4e-5 measured for I and III at Fn
+      // 0.4 and IV at Fn 0.3, lambda/L = 20). Everywhere else it is positive.
+      const double floor = -1e-4 * p.gb_sw;
+      for (std::size_t w = 0; w < r.lambda.size(); ++w) {
+        const MeanDriftParts& q = r.drift.parts[s][0][w];
+        EXPECT_GE(r.sigma(q.gerritsma_beukelman), r.lambda[w] > 5.0 ? floor : 0.0)
+            << name << " Fn " << r.froude[s] << " lambda/L " << r.lambda[w];
+        EXPECT_GE(q.short_wave, 0.0);
+        EXPECT_GE(r.sigma(r.drift.added_resistance(s, 0, w)), r.lambda[w] > 5.0 ? floor : 0.0);
+      }
+      // lambda / L = 20 and 10 (index 0, 1): within 1e-3 of the peak.
+      EXPECT_LT(std::abs(r.sigma(r.drift.added_resistance(s, 0, 0))), 1e-3 * p.gb_sw) << name << " Fn " << r.froude[s];
+      EXPECT_LT(std::abs(r.sigma(r.drift.added_resistance(s, 0, 1))), 1e-3 * p.gb_sw) << name << " Fn " << r.froude[s];
+    }
+  }
+}
+
+TEST(BargeDrift, BeamSeaSwayDriftOfTheNorthSeaBarge) {
+  const double Lb = 91.44, Bb = 27.43, Tb = 4.0, kg = 6.7;
+  const std::vector<double> lambdas{50.0, 100.0, 200.0};
+  std::vector<double> omega;
+  for (double lam : lambdas) omega.push_back(std::sqrt(2.0 * pi * 9.81 / lam));
+  std::sort(omega.begin(), omega.end());
+  const drift_test::BoxRun b(Lb, Bb, Tb, kg, omega, {0.5 * pi}, {0.0});
+  const double full = 0.5 * 1025.0 * 9.81 * Lb;
+  for (std::size_t w = 0; w < omega.size(); ++w) {
+    const double lam = 2.0 * pi * 9.81 / (omega[w] * omega[w]);
+    const double f = b.drift.force[0][0][w].sway;
+    const double fixed_r2 = std::norm(beam_sea_scattering(dynamic_cast<const CloseFitSolution&>(
+                                          *(*b.strips->section_solutions(omega[w], 0.0).solutions[0])[20]), 1025.0)
+                                          .reflection);
+    std::printf("north-sea barge beam seas lambda %.0f m: sway drift %.1f kN/m^2 per zeta_a^2 = %.3f of "
+                "(1/2) rho g L (fixed section |R|^2 %.3f)\n",
+                lam, f / 1000.0, f / full, fixed_r2);
+    EXPECT_GT(f, 0.0);
+    EXPECT_LT(f, full);
+    // As measured when written (0.996, 0.281, 0.004 of the full reflection at
+    // lambda 50, 100, 200 m), +-0.02 of (1/2) rho g L: a regression guard.
+    const double measured = lam < 75.0 ? 0.996 : lam < 150.0 ? 0.281 : 0.004;
+    EXPECT_NEAR(f / full, measured, 0.02) << "lambda " << lam;
+  }
+  // Shorter waves are reflected more (the barge's roll resonance is near
+  // lambda = 100 m, where its motions' waves cut the transmission).
+  EXPECT_GT(b.drift.force[0][0][2].sway, b.drift.force[0][0][0].sway);  // lambda 50 m vs 200 m
+}
+
+}  // namespace
+}  // namespace seastrip
