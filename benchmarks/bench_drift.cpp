@@ -1,0 +1,53 @@
+// The cost of the mean wave forces: a full close-fit run of the Wigley I
+// (40 strips x 100 frequencies x 13 headings, at zero speed and at zero plus
+// Fn 0.3) without and with mean_drift on the same StripTheory, whose cached
+// sections the mean forces reuse. The target: under 30% added to a run.
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "seastrip/drift/mean_drift.hpp"
+#include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/geometry/parametric.hpp"
+#include "seastrip/geometry/slicer.hpp"
+
+namespace {
+
+using namespace seastrip;
+
+SeakeepingInput wigley(bool with_speed) {
+  SeakeepingInput input;
+  WigleyParameters p;
+  p.form = WigleyForm::journee_1;
+  LoadingCondition lc;
+  lc.draft = p.draft;
+  lc.kg = 0.11;
+  lc.gyration = {0.12, 0.75, 0.75};
+  const FloatingHull hull = place_in_body_frame(wigley_hull(p), lc);
+  input.environment.rho = 1000.0;
+  input.strips = MeshSlicer(hull.mesh).strips({40, StripSpacing::uniform});
+  input.hydrostatics = evaluate_hydrostatics(integrate_wetted_mesh(hull.mesh), lc, hull.z_keel, input.environment);
+  input.gyration = lc.gyration;
+  for (int i = 0; i < 100; ++i) input.omega.push_back(2.0 + 12.0 * i / 99.0);
+  for (int i = 0; i < 13; ++i) input.headings.push_back(i * std::numbers::pi / 12.0);
+  input.speeds = with_speed ? std::vector<double>{0.0, 1.628} : std::vector<double>{0.0};
+  return input;
+}
+
+void BM_Run(benchmark::State& state, bool with_speed, bool with_drift) {
+  const auto model = make_section_model("closefit");
+  const SeakeepingInput in = wigley(with_speed);
+  for (auto _ : state) {
+    const StripTheory strips(in.strips, *model, in.environment, in.hydrostatics.centre_of_gravity,
+                             in.hydrostatics.displacement_mass);
+    const SeakeepingResult r = run_seakeeping(in, strips);
+    if (with_drift) benchmark::DoNotOptimize(mean_drift(in, r, strips));
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK_CAPTURE(BM_Run, zero_speed, false, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Run, zero_speed_with_mean_forces, false, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Run, two_speeds, true, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Run, two_speeds_with_mean_forces, true, true)->Unit(benchmark::kMillisecond);
+
+}  // namespace
