@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 #include "section_shapes.hpp"
 #include "seastrip/drift/mean_drift.hpp"
@@ -127,6 +128,29 @@ TEST(Scattering, UrsellBarrierFactor) {
   EXPECT_NEAR(barrier_reflection_energy(1e-3) / (closefit_test::pi * closefit_test::pi * 1e-12 / 4.0), 1.0, 1e-3);
   EXPECT_GT(barrier_reflection_energy(10.0), 1.0 - 1e-8);
   EXPECT_EQ(barrier_reflection_energy(0.0), 0.0);
+}
+
+TEST(Scattering, FarFieldDriftEqualsNearField) {
+  // The fixed section's mean drift by momentum (far field, (1/2) rho g |R|^2)
+  // and by the second-order pressure on the hull (near field), two different
+  // integrals of the same diffraction solution. A smooth semicircle converges
+  // fast; a box's corners slowly (the velocity there is singular), so it is
+  // held more loosely. Differences when written: 5e-4 and 3.7e-3 of
+  // (1/2) rho g; the bounds are those with a margin.
+  for (const auto& [name, section, panels, tol] :
+       {std::tuple{"semicircle R 1", closefit_test::semicircle(1.0), 96, 2e-3},
+        std::tuple{"box 2 x 1", rectangle(2.0, 1.0), 128, 0.008}}) {
+    const CloseFit cf = closefit_test::close_fit(panels);
+    const auto prepared = cf.prepare(section);
+    for (double K : {0.3, 0.6, 1.0, 1.5, 2.0}) {
+      const auto sol = cf.solve(prepared, std::sqrt(K * env.g), env);
+      const double far = 0.5 * env.rho * env.g * std::norm(beam_sea_scattering(*sol, env.rho).reflection);
+      const double near = near_field_drift_fixed(*sol, env.rho, env.g);
+      std::printf("%s K %.1f /m: drift / (rho g / 2) far %.4f near %.4f\n", name, K, far / (0.5 * env.rho * env.g),
+                  near / (0.5 * env.rho * env.g));
+      EXPECT_NEAR(near, far, tol * 0.5 * env.rho * env.g) << name << " K " << K;
+    }
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "seastrip/core/error.hpp"
 
@@ -60,6 +61,61 @@ SectionFarField section_far_field(const CloseFitSolution& solution, const Sectio
 
 double far_field_drift(const SectionFarField& waves, cd incident, double rho, double g) {
   return 0.25 * rho * g * (std::norm(incident) + std::norm(waves.reflected) - std::norm(waves.transmitted));
+}
+
+double near_field_drift_fixed(const CloseFitSolution& solution, double rho, double g) {
+  const CloseFitSection& sec = solution.panels();
+  const auto& len = sec.lengths();
+  const auto& nodes = sec.nodes();
+  const auto n = static_cast<std::size_t>(sec.body_panels());
+  const double scale = std::abs(nodes.front().x()) + std::abs(nodes.front().y()) + 1.0;
+  if (!sec.mirrored() || n < 3 || nodes.size() != n + 1 || std::abs(nodes.front().x()) > 1e-9 * scale ||
+      std::abs(nodes.back().y()) > 1e-9 * scale)
+    throw Error("near-field drift: needs a mirror-symmetric single contour from the keel to the waterline");
+  const double omega = solution.coefficients().omega;
+  const auto& A = solution.far_field_amplitude();
+  const Eigen::MatrixX3cd& phi = solution.potentials();
+  const cd c = cd(0.0, g / omega);  // incident potential per unit elevation
+  // Total potential at the port midpoints (side = +1) and their starboard mirrors (-1).
+  auto total = [&](std::size_t i, double side) {
+    const cd p2 = phi(static_cast<Eigen::Index>(i), 0), p3 = phi(static_cast<Eigen::Index>(i), 1);
+    return c * (0.5 * (std::conj(p3) - p3) / std::conj(A[1]) - side * 0.5 * (std::conj(p2) - p2) / std::conj(A[0]));
+  };
+  // Arc length of the midpoints from the keel.
+  std::vector<double> s(n);
+  double run = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    s[i] = run + 0.5 * len[i];
+    run += len[i];
+  }
+  double force = 0.0;
+  for (double side : {1.0, -1.0}) {
+    // Values along the side, with the mirror's first midpoint before the keel.
+    auto value = [&](std::ptrdiff_t i) {
+      return i < 0 ? total(static_cast<std::size_t>(-i - 1), -side) : total(static_cast<std::size_t>(i), side);
+    };
+    auto arc = [&](std::ptrdiff_t i) { return i < 0 ? -s[static_cast<std::size_t>(-i - 1)] : s[static_cast<std::size_t>(i)]; };
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto k = static_cast<std::ptrdiff_t>(i);
+      // Three-point derivative on the uneven midpoints (one-sided at the waterline).
+      const std::ptrdiff_t a = i + 1 < n ? k - 1 : k - 2, b = i + 1 < n ? k : k - 1, e = i + 1 < n ? k + 1 : k;
+      const double xa = arc(a), xb = arc(b), xe = arc(e), x = arc(k);
+      const cd dphi = value(a) * (2.0 * x - xb - xe) / ((xa - xb) * (xa - xe)) +
+                      value(b) * (2.0 * x - xa - xe) / ((xb - xa) * (xb - xe)) +
+                      value(e) * (2.0 * x - xa - xb) / ((xe - xa) * (xe - xb));
+      const double ny = side * sec.normals()[i].x();
+      force += 0.25 * rho * std::norm(dphi) * ny * len[i];
+    }
+    // The waterline: Phi extrapolated from the last two midpoints to the end node.
+    const double x1 = s[n - 2], x2 = s[n - 1];
+    const cd wl = value(static_cast<std::ptrdiff_t>(n) - 1) +
+                  (value(static_cast<std::ptrdiff_t>(n) - 1) - value(static_cast<std::ptrdiff_t>(n) - 2)) *
+                      ((run - x2) / (x2 - x1));
+    const cd zeta = cd(0.0, -omega / g) * wl;
+    const double ny_wl = side * sec.normals()[n - 1].x();
+    force -= 0.25 * rho * g * std::norm(zeta) * (ny_wl > 0.0 ? 1.0 : -1.0);
+  }
+  return force;
 }
 
 }  // namespace seastrip

@@ -78,4 +78,22 @@ SectionFarField section_far_field(const CloseFitSolution& solution, const Sectio
 // wall-sided hull in short waves: (1/2) rho g).
 double far_field_drift(const SectionFarField& waves, std::complex<double> incident, double rho, double g);
 
+// The same mean force on the fixed section by the near field instead: the
+// time-averaged second-order pressure integrated over the hull (Pinkster 1980,
+// "Low frequency second order wave exciting forces on floating structures",
+// thesis TU Delft, eq. 4.52 for a fixed body),
+//     F = (1/4) rho int_S |grad Phi|^2 n ds - (1/4) rho g sum_wl |zeta|^2 sign(n_y) e_y,
+// n into the fluid, Phi the total (incident plus diffracted) potential, which
+// on the hull is tangential, and zeta = -(i omega / g) Phi at the waterline.
+// Phi on the hull again from the radiation potentials (Newman's relation,
+// above): Phi = (i g / omega) [ (conj phi_3 - phi_3) / (2 conj A_3)
+// - (conj phi_2 - phi_2) / (2 conj A_2) ] on the port side, phi_2 odd and phi_3
+// even to starboard. The tangential velocity is differenced from the panel
+// midpoints, which converges slowly where the flow is singular (a box's
+// corners); a check of the far field, not a method for production runs.
+// For a mirror-symmetric single contour from the keel (y = 0) to the
+// waterline; throws Error otherwise. Per unit length and unit incident
+// amplitude squared, towards +y for waves travelling towards +y.
+double near_field_drift_fixed(const CloseFitSolution& solution, double rho, double g);
+
 }  // namespace seastrip
