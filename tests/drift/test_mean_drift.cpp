@@ -113,5 +113,40 @@ TEST(MeanDrift, SalvesenOptionAndNoCorrection) {
   }
 }
 
+TEST(MeanDrift, ObliqueShortWaveAsymptoteOfABox) {
+  // beta = 135 deg (waves from the starboard bow quarter towards port astern):
+  // bow face and starboard side lit at 45 deg, (d . n)^2 = 1/2 each:
+  // surge -alpha (1/2) rho g B / 2, sway +alpha (1/2) rho g L / 2; the yaw moment
+  // about mid-length of the bow face's push aft at y in (-B/2, B/2) is zero, and
+  // the side's push to port is centred: zero.
+  const BoxRun run(100.0, 20.0, 5.0, 5.0, {1.5}, {0.75 * pi}, {0.0});
+  const MeanDriftParts& p = run.drift.parts[0][0][0];
+  const double a = p.draft_factor;
+  EXPECT_NEAR(p.short_wave_force.surge, -a * half_rho_g() * 20.0 * 0.5, 1e-9 * half_rho_g() * 20.0);
+  EXPECT_NEAR(p.short_wave_force.sway, a * half_rho_g() * 100.0 * 0.5, 1e-9 * half_rho_g() * 100.0);
+  EXPECT_NEAR(p.short_wave_force.yaw, 0.0, 1e-6 * half_rho_g() * 100.0 * 50.0);
+  // The far field projects the beam-sea balance by sin^2(beta) = 1/2.
+  const BoxRun beam(100.0, 20.0, 5.0, 5.0, {2.5}, {0.5 * pi, 0.75 * pi}, {0.0});
+  EXPECT_NEAR(beam.drift.force[0][1][0].sway, 0.5 * beam.drift.force[0][0][0].sway,
+              1e-3 * beam.drift.force[0][0][0].sway);
+}
+
+TEST(MeanDrift, ForwardSpeedBeamSeasAndTheOneCallRun) {
+  // At forward speed the far field comes from the sections of the
+  // encounter-frequency grid, interpolated like A and B: in beam seas
+  // omega_e = omega, and short waves are still fully reflected.
+  const BoxRun run(100.0, 20.0, 5.0, 5.0, {1.2, 2.5}, {0.5 * pi}, {0.0, 3.0});
+  EXPECT_NEAR(run.drift.force[1][0][1].sway / (half_rho_g() * 100.0), 1.0, 0.01);
+  EXPECT_NEAR(run.drift.force[1][0][0].sway, run.drift.force[0][0][0].sway,
+              0.05 * std::abs(run.drift.force[0][0][0].sway));
+  // The same through run_seakeeping_with_mean_drift.
+  const SeakeepingWithMeanDrift both = run_seakeeping_with_mean_drift(run.input, *run.model);
+  for (std::size_t s = 0; s < 2; ++s)
+    for (std::size_t w = 0; w < 2; ++w) {
+      EXPECT_DOUBLE_EQ(both.drift.force[s][0][w].sway, run.drift.force[s][0][w].sway);
+      EXPECT_DOUBLE_EQ(both.drift.force[s][0][w][Dof::surge], run.drift.force[s][0][w].surge);
+    }
+}
+
 }  // namespace
 }  // namespace seastrip

@@ -296,4 +296,17 @@ MeanDriftResult mean_drift(const SeakeepingInput& in, const SeakeepingResult& r,
   return out;
 }
 
+SeakeepingWithMeanDrift run_seakeeping_with_mean_drift(const SeakeepingInput& input, const SectionModel& model,
+                                                       const MeanDriftOptions& options,
+                                                       const SeakeepingProgress& progress) {
+  options.validate();
+  const Hydrostatics& h = input.hydrostatics;
+  const StripTheory strips(input.strips, model, input.environment, h.centre_of_gravity, h.displacement_mass);
+  SeakeepingWithMeanDrift out;
+  out.seakeeping = run_seakeeping(input, strips, progress);
+  out.drift = mean_drift(input, out.seakeeping, strips, options);
+  for (const auto& w : out.drift.warnings) out.seakeeping.warnings.push_back(w);
+  return out;
+}
+
 }  // namespace seastrip

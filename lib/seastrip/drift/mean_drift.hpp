@@ -126,6 +126,18 @@ struct MeanDriftResult {
 MeanDriftResult mean_drift(const SeakeepingInput& input, const SeakeepingResult& result, const StripTheory& strips,
                            const MeanDriftOptions& options = {});
 
+// The seakeeping run and its mean forces in one call, on one StripTheory
+// (the sections solved once for both): what a front end writes as
+// mean_drift_force [speed][heading][omega][surge, sway, yaw] is
+// `drift.force[s][b][w]` (MeanWaveForce, per zeta_a^2).
+struct SeakeepingWithMeanDrift {
+  SeakeepingResult seakeeping;
+  MeanDriftResult drift;
+};
+SeakeepingWithMeanDrift run_seakeeping_with_mean_drift(const SeakeepingInput& input, const SectionModel& model,
+                                                       const MeanDriftOptions& options = {},
+                                                       const SeakeepingProgress& progress = {});
+
 // Ursell's (1947) reflection energy |R|^2 of a fixed thin vertical barrier of
 // draft T in deep water at wavenumber k: the finite-draft factor alpha_d above.
 double barrier_reflection_energy(double k_times_draft);
