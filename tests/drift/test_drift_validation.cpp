@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "box_run.hpp"
+#include "seastrip/drift/sea.hpp"
 #include "seastrip/drift/scattering.hpp"
 
 namespace seastrip {
@@ -209,6 +210,20 @@ TEST(BargeDrift, BeamSeaSwayDriftOfTheNorthSeaBarge) {
     const double measured = lam < 75.0 ? 0.996 : lam < 150.0 ? 0.281 : 0.004;
     EXPECT_NEAR(f / full, measured, 0.02) << "lambda " << lam;
   }
+  // In a sea (JONSWAP Hs 2 m, Tp 8 s, gamma 3.3, long-crested, beam): the
+  // mean sway drift, 2 int S F d omega, on a grid 0.2 .. 2.5 rad/s.
+  std::vector<double> grid;
+  for (double w = 0.2; w <= 2.5 + 1e-9; w += 0.025) grid.push_back(w);
+  const drift_test::BoxRun sea_run(Lb, Bb, Tb, kg, grid, {0.5 * pi}, {0.0});
+  SeaState sea;
+  sea.spectrum = Jonswap(2.0, 8.0, 3.3);
+  const MeanForceInSea mean = mean_drift_in_sea(sea_run.input, sea_run.drift, sea);
+  std::printf("north-sea barge, JONSWAP Hs 2 m Tp 8 s beam seas: mean sway drift %.1f kN (full reflection of "
+              "every component: %.1f kN)\n",
+              mean.force[0][0].sway / 1000.0, full * 4.0 / 8.0 / 1000.0);
+  EXPECT_GT(mean.force[0][0].sway, 0.0);
+  EXPECT_LT(mean.force[0][0].sway, full * 4.0 / 8.0);  // (1/2) rho g L Hs^2 / 8
+  EXPECT_TRUE(mean.warnings.empty());
   // Shorter waves are reflected more (the barge's roll resonance is near
   // lambda = 100 m, where its motions' waves cut the transmission).
   EXPECT_GT(b.drift.force[0][0][2].sway, b.drift.force[0][0][0].sway);  // lambda 50 m vs 200 m

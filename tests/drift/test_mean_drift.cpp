@@ -148,5 +148,20 @@ TEST(MeanDrift, ForwardSpeedBeamSeasAndTheOneCallRun) {
     }
 }
 
+TEST(MeanDrift, RefusesAResultOfAnotherInput) {
+  BoxRun run(100.0, 20.0, 5.0, 5.0, {0.8}, {pi}, {0.0});
+  SeakeepingInput other = run.input;
+  other.omega.push_back(1.0);
+  EXPECT_THROW(mean_drift(other, run.result, *run.strips), Error);
+  MeanDriftOptions bad;
+  bad.added_resistance = static_cast<AddedResistanceMethod>(7);
+  try {
+    mean_drift(run.input, run.result, *run.strips, bad);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("added_resistance"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace seastrip

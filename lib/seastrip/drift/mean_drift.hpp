@@ -45,10 +45,15 @@
 //    data; Faltinsen's own speed term above is kept instead.
 //  - Sway and yaw: the far-field (momentum) balance of each strip as a 2D
 //    section in beam seas (scattering.hpp: Maruo 1960 / Longuet-Higgins 1977
-//    in strip form), with the waves the section's own motions radiate added to
-//    its reflected and transmitted waves with their phases, the transverse
-//    momentum flux projected by sin^2(beta) (the radiation stress S_yy of a
-//    deep-water wave travelling at beta, Longuet-Higgins & Stewart 1964). A
+//    in two dimensions), with the waves the section's own motions radiate
+//    added to its reflected and transmitted waves with their phases (the
+//    incident crest's phase at the strip and the ship's motions there), the
+//    transverse momentum flux projected by sin^2(beta) (the radiation stress
+//    S_yy of a deep-water wave travelling at beta, Longuet-Higgins & Stewart
+//    1964), and the strips' forces summed. The strips' waves are not made to
+//    interfere with one another (that is the 3D Kochin function's Maruo
+//    formula, which is not here): right for a long body in beam seas, an
+//    approximation for short bodies and oblique waves. A
 //    wall-sided hull in short beam waves reflects fully: (1/2) rho g zeta_a^2
 //    per unit length. Needs close-fit sections (their far-field amplitudes).
 //    At forward speed the sections' 2D problem is that of the encounter
