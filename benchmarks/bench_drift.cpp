@@ -50,4 +50,17 @@ BENCHMARK_CAPTURE(BM_Run, zero_speed_with_mean_forces, false, true)->Unit(benchm
 BENCHMARK_CAPTURE(BM_Run, two_speeds, true, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Run, two_speeds_with_mean_forces, true, true)->Unit(benchmark::kMillisecond);
 
+// The mean forces alone on a finished run (sections cached): their share of
+// a run without the noise of timing two whole runs on a loaded machine.
+void BM_MeanForcesOnly(benchmark::State& state, bool with_speed) {
+  const auto model = make_section_model("closefit");
+  const SeakeepingInput in = wigley(with_speed);
+  const StripTheory strips(in.strips, *model, in.environment, in.hydrostatics.centre_of_gravity,
+                           in.hydrostatics.displacement_mass);
+  const SeakeepingResult r = run_seakeeping(in, strips);
+  for (auto _ : state) benchmark::DoNotOptimize(mean_drift(in, r, strips));
+}
+BENCHMARK_CAPTURE(BM_MeanForcesOnly, zero_speed, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_MeanForcesOnly, two_speeds, true)->Unit(benchmark::kMillisecond);
+
 }  // namespace

@@ -25,8 +25,8 @@ struct BoxRun {
 
   BoxRun(double length, double breadth, double draft, double kg, std::vector<double> omega,
          std::vector<double> headings, std::vector<double> speeds, int n_strips = 40,
-         MeanDriftOptions options = {})
-      : L(length), B(breadth), T(draft), model(make_section_model("closefit")) {
+         MeanDriftOptions options = {}, const char* method = "closefit")
+      : L(length), B(breadth), T(draft), model(make_section_model(method)) {
     LoadingCondition lc;
     lc.draft = T;
     lc.kg = kg;

@@ -163,5 +163,16 @@ TEST(MeanDrift, RefusesAResultOfAnotherInput) {
   }
 }
 
+TEST(MeanDrift, WithoutCloseFitTheFarFieldIsMissingAndSaysSo) {
+  // Lewis sections have no far-field amplitudes: no sway drift, a warning;
+  // the radiated-energy and short-wave surge need none and are there.
+  const BoxRun run(100.0, 20.0, 5.0, 5.0, {0.8}, {0.5 * pi, pi}, {0.0}, 40, {}, "lewis");
+  EXPECT_FALSE(run.drift.parts[0][0][0].far_field_available);
+  EXPECT_EQ(run.drift.force[0][0][0].sway, 0.0);
+  ASSERT_FALSE(run.drift.warnings.empty());
+  EXPECT_NE(run.drift.warnings[0].find("close-fit"), std::string::npos);
+  EXPECT_GT(run.drift.added_resistance(0, 1, 0), 0.0);
+}
+
 }  // namespace
 }  // namespace seastrip

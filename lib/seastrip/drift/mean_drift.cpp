@@ -31,6 +31,8 @@ struct WaterlineSegment {
 // transverse faces where the ends are blunt). The half-breadth at each end of
 // the strips' length is extrapolated linearly from the two end strips (a
 // pointed end runs out to about zero there, a barge's end stays full width).
+// A monohull's waterline: a section of several pieces (a catamaran) is taken
+// as one of its summed waterline breadth, which misplaces the demihulls' sides.
 std::vector<WaterlineSegment> waterline(const std::vector<Strip>& strips) {
   std::vector<Eigen::Vector2d> port;
   std::vector<const Strip*> wet;
