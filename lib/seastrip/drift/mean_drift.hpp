@@ -59,6 +59,15 @@
 //    At forward speed the sections' 2D problem is that of the encounter
 //    frequency, as strip theory's radiation problem is: an approximation.
 //
+// Use (a front end writing `mean_drift_force` [speed][heading][omega][surge,
+// sway, yaw] and the sea's `mean_added_resistance`):
+//     const SeakeepingWithMeanDrift run = run_seakeeping_with_mean_drift(input, *model, options);
+//     run.drift.force[s][b][w][Dof::surge | Dof::sway | Dof::yaw]   // per zeta_a^2
+//     mean_drift_in_sea(input, run.drift, sea).force[s][b]           // sea.hpp, [N, N, N m]
+//     mean_drift_in_sea(...).mean_added_resistance(s, b)             // [N]
+// or, keeping the StripTheory: run_seakeeping(input, strips), then
+// mean_drift(input, result, strips, options).
+//
 // Known limits of strip theory here (what the validation tests document):
 // the radiated-energy methods overshoot the measured added-resistance peak of
 // slender hulls at Fn 0.3-0.4 by 2-6 times (Journee 1992, TU Delft report
