@@ -156,6 +156,15 @@ TEST(WigleyAddedResistance, PeaksAgainstJourneesTank) {
     EXPECT_LT(p.gb_sw, 7.0 * measured) << hull << " Fn " << fn;
     EXPECT_GT(p.salvesen_sw, 0.0);
   }
+  // The curves behind the peaks, for the plots (Wigley III, Fn 0.3).
+  const WigleyRun& iii = run("III");
+  std::printf("  Wigley III Fn 0.3, sigma_aw: lambda/L  GB  Salvesen  short-wave part\n");
+  for (std::size_t w = iii.lambda.size(); w-- > 0;)
+    if (iii.lambda[w] <= 3.0 && static_cast<int>(std::lround(iii.lambda[w] * 20.0)) % 2 == 0) {
+      const MeanDriftParts& q = iii.drift.parts[1][0][w];
+      std::printf("    %.2f  %6.2f  %6.2f  %6.3f\n", iii.lambda[w], iii.sigma(q.gerritsma_beukelman),
+                  iii.sigma(q.salvesen), iii.sigma(q.short_wave));
+    }
   std::printf("  RMS of ln(peak ratio): GB+short %.2f (factor %.2f), Salvesen+short %.2f (factor %.2f)\n",
               std::sqrt(sum_sq_gb / n), std::exp(std::sqrt(sum_sq_gb / n)), std::sqrt(sum_sq_sv / n),
               std::exp(std::sqrt(sum_sq_sv / n)));
@@ -179,6 +188,16 @@ TEST(WigleyAddedResistance, PositiveInHeadSeasAndVanishingInLongWaves) {
         EXPECT_GE(q.short_wave, 0.0);
         EXPECT_GE(r.sigma(r.drift.added_resistance(s, 0, w)), r.lambda[w] > 5.0 ? floor : 0.0);
       }
+      std::printf("%s Fn %.1f: sigma_aw at lambda/L 20, 10: GB %.2e, %.2e; Salvesen %.2e, %.2e (peaks %.1f, %.1f)\n",
+                  name, r.froude[s], r.sigma(r.drift.parts[s][0][0].gerritsma_beukelman),
+                  r.sigma(r.drift.parts[s][0][1].gerritsma_beukelman), r.sigma(r.drift.parts[s][0][0].salvesen),
+                  r.sigma(r.drift.parts[s][0][1].salvesen), p.gb_sw, p.salvesen_sw);
+      // Salvesen as written here tails off more slowly: its R_7 (the restrained
+      // ship's diffraction energy) is not cancelled by the motion term when the
+      // ship follows long waves, and decays only as ~k^2 (0.5% of its peak at
+      // lambda/L = 10, 0.15% at 20 when written).
+      EXPECT_LT(r.drift.parts[s][0][0].salvesen, 0.35 * r.drift.parts[s][0][1].salvesen);
+      EXPECT_LT(r.sigma(r.drift.parts[s][0][0].salvesen), 3e-3 * p.salvesen_sw);
       // lambda / L = 20 and 10 (index 0, 1): within 1e-3 of the peak.
       EXPECT_LT(std::abs(r.sigma(r.drift.added_resistance(s, 0, 0))), 1e-3 * p.gb_sw) << name << " Fn " << r.froude[s];
       EXPECT_LT(std::abs(r.sigma(r.drift.added_resistance(s, 0, 1))), 1e-3 * p.gb_sw) << name << " Fn " << r.froude[s];

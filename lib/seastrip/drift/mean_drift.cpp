@@ -202,6 +202,10 @@ MeanDriftResult mean_drift(const SeakeepingInput& in, const SeakeepingResult& r,
         // diffraction, R_7 = -(1/2) k cos(beta) (omega^2 / omega_e) int b_33
         // e^{-2 k T*} dx: the radiated energy of a section moving with the
         // incident wave's vertical velocity at the Smith depth (weak scatterer).
+        // This R_7 is GB's restrained-ship term; the translation of Salvesen's
+        // own R_7 was not checked against the paper here. When the ship follows
+        // long waves the motion term does not cancel it, so this Salvesen tails
+        // off as ~k^2, more slowly than GB (tests/drift/test_drift_validation.cpp).
         const cd work = I * (X(heave) * std::conj(F(heave)) + X(pitch) * std::conj(F(pitch)));
         p.salvesen_diffraction = -0.5 * k * cb * omega * omega / w_abs * r7;
         p.salvesen = -0.5 * k * cb * work.real() + p.salvesen_diffraction;
