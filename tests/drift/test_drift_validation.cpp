@@ -195,9 +195,9 @@ TEST(WigleyAddedResistance, PositiveInHeadSeasAndVanishingInLongWaves) {
       // Salvesen as written here tails off more slowly: its R_7 (the restrained
       // ship's diffraction energy) is not cancelled by the motion term when the
       // ship follows long waves, and decays only as ~k^2 (0.5% of its peak at
-      // lambda/L = 10, 0.15% at 20 when written).
+      // lambda/L = 10 on I and III, 0.15-0.6% of it at 20 on I to IV when written).
       EXPECT_LT(r.drift.parts[s][0][0].salvesen, 0.35 * r.drift.parts[s][0][1].salvesen);
-      EXPECT_LT(r.sigma(r.drift.parts[s][0][0].salvesen), 3e-3 * p.salvesen_sw);
+      EXPECT_LT(r.sigma(r.drift.parts[s][0][0].salvesen), 1e-2 * p.salvesen_sw);
       // lambda / L = 20 and 10 (index 0, 1): within 1e-3 of the peak.
       EXPECT_LT(std::abs(r.sigma(r.drift.added_resistance(s, 0, 0))), 1e-3 * p.gb_sw) << name << " Fn " << r.froude[s];
       EXPECT_LT(std::abs(r.sigma(r.drift.added_resistance(s, 0, 1))), 1e-3 * p.gb_sw) << name << " Fn " << r.froude[s];
