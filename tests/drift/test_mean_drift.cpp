@@ -174,5 +174,11 @@ TEST(MeanDrift, WithoutCloseFitTheFarFieldIsMissingAndSaysSo) {
   EXPECT_GT(run.drift.added_resistance(0, 1, 0), 0.0);
 }
 
+TEST(MeanDrift, MethodNames) {
+  for (auto m : {AddedResistanceMethod::gerritsma_beukelman, AddedResistanceMethod::salvesen})
+    EXPECT_EQ(parse_added_resistance_method(to_string(m)), m);
+  EXPECT_THROW(parse_added_resistance_method("maruo"), Error);
+}
+
 }  // namespace
 }  // namespace seastrip

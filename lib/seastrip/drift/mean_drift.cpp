@@ -105,6 +105,16 @@ double interpolate(const StripTheory::SectionSolutionsAt& at, std::size_t strip,
 
 }  // namespace
 
+std::string_view to_string(AddedResistanceMethod method) {
+  return method == AddedResistanceMethod::salvesen ? "salvesen" : "gerritsma_beukelman";
+}
+
+AddedResistanceMethod parse_added_resistance_method(std::string_view name) {
+  if (name == "gerritsma_beukelman") return AddedResistanceMethod::gerritsma_beukelman;
+  if (name == "salvesen") return AddedResistanceMethod::salvesen;
+  throw Error(fmt::format("added_resistance: unknown method '{}' (gerritsma_beukelman, salvesen)", name));
+}
+
 void MeanDriftOptions::validate() const {
   if (added_resistance != AddedResistanceMethod::gerritsma_beukelman &&
       added_resistance != AddedResistanceMethod::salvesen)

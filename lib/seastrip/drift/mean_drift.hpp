@@ -76,6 +76,7 @@
 // none, and the 2D sections cannot radiate their energy forward.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "seastrip/core/dof.hpp"
@@ -84,6 +85,11 @@
 namespace seastrip {
 
 enum class AddedResistanceMethod { gerritsma_beukelman, salvesen };
+
+// The methods by name, as a case file spells them: "gerritsma_beukelman",
+// "salvesen". The parser throws Error listing the names for any other.
+std::string_view to_string(AddedResistanceMethod method);
+AddedResistanceMethod parse_added_resistance_method(std::string_view name);
 
 struct MeanDriftOptions {
   AddedResistanceMethod added_resistance = AddedResistanceMethod::gerritsma_beukelman;
