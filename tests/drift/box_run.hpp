@@ -3,6 +3,7 @@
 // seakeeping run on a StripTheory kept for the mean forces, and the forces.
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "seastrip/drift/mean_drift.hpp"
@@ -25,12 +26,13 @@ struct BoxRun {
 
   BoxRun(double length, double breadth, double draft, double kg, std::vector<double> omega,
          std::vector<double> headings, std::vector<double> speeds, int n_strips = 40,
-         MeanDriftOptions options = {}, const char* method = "closefit")
+         MeanDriftOptions options = {}, const char* method = "closefit", std::optional<double> lcg = {})
       : L(length), B(breadth), T(draft), model(make_section_model(method)) {
     LoadingCondition lc;
     lc.draft = T;
     lc.kg = kg;
     lc.gyration = {0.35 * B, 0.25 * L, 0.25 * L};
+    lc.lcg = lcg;
     const FloatingHull hull = place_in_body_frame(box_barge(L, B, 2.0 * T), lc);
     input.strips = MeshSlicer(hull.mesh).strips({n_strips, StripSpacing::uniform});
     input.hydrostatics = evaluate_hydrostatics(integrate_wetted_mesh(hull.mesh), lc, hull.z_keel, input.environment);

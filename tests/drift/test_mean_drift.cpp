@@ -180,5 +180,22 @@ TEST(MeanDrift, MethodNames) {
   EXPECT_THROW(parse_added_resistance_method("maruo"), Error);
 }
 
+TEST(MeanDrift, YawMomentAboutAnOffCentreG) {
+  // G 10 m aft of mid-length. The short-wave asymptote's push on the side,
+  // uniform along it, acts at mid-length: yaw = (x_mid - x_G) F_y = +10 m F_y
+  // about G exactly. The far field's distribution along the length follows
+  // the strips' motions, which with G off-centre include yaw, so only its
+  // sign is held there: the drift's centre stays forward of G (at 16 m and
+  // 7.6 m at omega 0.6 and 1.6 when written).
+  const BoxRun run(100.0, 20.0, 5.0, 5.0, {0.6, 1.6}, {0.5 * pi}, {0.0}, 40, {}, "closefit", -10.0);
+  for (std::size_t w = 0; w < 2; ++w) {
+    const MeanWaveForce& sw = run.drift.parts[0][0][w].short_wave_force;
+    EXPECT_NEAR(sw.yaw, 10.0 * sw.sway, 1e-6 * std::abs(sw.sway) * 10.0);
+    const MeanWaveForce& f = run.drift.force[0][0][w];
+    EXPECT_GT(f.sway, 0.0);
+    EXPECT_GT(f.yaw, 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace seastrip
