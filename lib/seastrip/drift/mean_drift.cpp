@@ -308,7 +308,7 @@ MeanDriftResult mean_drift(const SeakeepingInput& in, const SeakeepingResult& r,
   if (asymmetric)
     out.warnings.push_back(
         "mean drift: some sections are not mirror-symmetric, for which the reflection from the radiation "
-        "solutions alone (Newman 1976) does not hold; the mean sway force and yaw moment are zero there");
+        "solutions alone (Newman 1975) does not hold; the mean sway force and yaw moment are zero there");
   return out;
 }
 

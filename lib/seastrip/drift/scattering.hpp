@@ -7,8 +7,9 @@
 // machines", Proc. R. Soc. Lond. A 352) and Maruo (1960) in two dimensions.
 //
 // Reflection and transmission of the fixed section come from its radiation
-// solutions alone (Newman 1976, "The interaction of stationary vessels with
-// regular waves", 11th Symp. Naval Hydrodynamics, sec. 3): for a section
+// solutions alone (Newman 1975, "Interaction of waves with two-dimensional
+// obstacles: a relation between the radiation and scattering problems",
+// J. Fluid Mech. 71): for a section
 // symmetric about y = 0 the diffraction problem splits into a symmetric and
 // an antisymmetric one, each with one outgoing wave pair, and the potential
 // conj(phi_j) - phi_j of a radiation potential phi_j of that parity has zero
@@ -71,7 +72,7 @@ SectionFarField section_far_field(const CloseFitSolution& solution, const Sectio
 // Mean horizontal force per unit length and per unit incident amplitude squared
 // [N/m / m^2] in the direction the waves travel, from the balance of radiation
 // stress in deep water: the incident, reflected and transmitted waves carry
-// the momentum flux (1/4) rho g a^2 each (Longuet-Higgins 1977, eq. 2.11 in
+// the momentum flux (1/4) rho g a^2 each (Longuet-Higgins 1977, in
 // deep water), so
 //     F = (1/4) rho g (|incident|^2 + |reflected|^2 - |transmitted|^2),
 // which is (1/2) rho g |R|^2 for a lossless section (full reflection by a
@@ -81,7 +82,7 @@ double far_field_drift(const SectionFarField& waves, std::complex<double> incide
 // The same mean force on the fixed section by the near field instead: the
 // time-averaged second-order pressure integrated over the hull (Pinkster 1980,
 // "Low frequency second order wave exciting forces on floating structures",
-// thesis TU Delft, eq. 4.52 for a fixed body),
+// thesis TU Delft, for a fixed body),
 //     F = (1/4) rho int_S |grad Phi|^2 n ds - (1/4) rho g sum_wl |zeta|^2 sign(n_y) e_y,
 // n into the fluid, Phi the total (incident plus diffracted) potential, which
 // on the hull is tangential, and zeta = -(i omega / g) Phi at the waterline.

@@ -6,7 +6,7 @@
 // force quadratic in the wave amplitude is the sum over the wave components
 // (each of amplitude^2 = 2 S d omega), the cross terms of different
 // frequencies averaging out (Pinkster 1980, "Low frequency second order wave
-// exciting forces on floating structures", thesis TU Delft, ch. 2):
+// exciting forces on floating structures", thesis TU Delft):
 //     F_mean = 2 int int S(omega) D(theta) F(omega, theta) / zeta_a^2 d omega d theta.
 
 #include <functional>
