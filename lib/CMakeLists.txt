@@ -14,7 +14,7 @@ function(seastrip_module name)
   set_target_properties(seastrip_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-set(SEASTRIP_MODULES core wave geometry section strip motion operability barge io workflow presentation)
+set(SEASTRIP_MODULES core wave geometry section strip motion drift operability barge io workflow presentation)
 add_library(seastrip INTERFACE)
 add_library(seastrip::seastrip ALIAS seastrip)
 foreach(module ${SEASTRIP_MODULES})
