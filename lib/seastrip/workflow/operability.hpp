@@ -1,0 +1,38 @@
+#pragma once
+// A case's operability: its `operability:` criteria checked over a wave
+// scatter diagram, per speed and heading, as `seastrip operability` and the
+// report evaluate it. In two steps so that everything that can be wrong with
+// the input (no operability block, no or a bad scatter file) is found before
+// the run.
+
+#include <filesystem>
+#include <string>
+
+#include "seastrip/operability/operability.hpp"
+#include "seastrip/workflow/run.hpp"
+
+namespace seastrip::workflow {
+
+struct OperabilityJob {
+  std::filesystem::path scatter_path;
+  ScatterDiagram scatter;
+};
+
+// The scatter diagram of a case: `scatter` when given (a command-line
+// override), else the case's operability.scatter. Throws InputError when the
+// case has no operability block or no diagram is given, naming the field.
+OperabilityJob operability_job(const CaseFile& case_file, const std::filesystem::path& scatter = {});
+
+struct CaseOperabilityResult {
+  OperabilityJob job;
+  CaseOperability evaluated;  // the limiting Hs, % operable and cargo design accelerations
+  bool viscous_roll_damping = false;  // each sea state run with the roll damping linearised for it
+  std::vector<std::string> warnings;  // of the run and of the evaluation, in that order
+};
+
+// Evaluates the case's criteria over the job's diagram: with viscous roll
+// damping every sea state is run with the damping linearised for it (its RMS
+// roll velocity), otherwise one run per period, scaled with Hs.
+CaseOperabilityResult evaluate_operability(const CaseRun& run, OperabilityJob job);
+
+}  // namespace seastrip::workflow
