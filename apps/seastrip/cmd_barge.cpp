@@ -14,21 +14,11 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "seastrip/barge/barge.hpp"
 #include "seastrip/core/error.hpp"
-#include "seastrip/geometry/hydrostatics.hpp"
-#include "seastrip/geometry/parametric.hpp"
-#include "seastrip/geometry/slicer.hpp"
 #include "seastrip/io/staged_files.hpp"
 #include "seastrip/presentation/barge.hpp"
-#include "seastrip/workflow/barge.hpp"
-#include "seastrip/workflow/prepared_case.hpp"
 #include "seastrip/presentation/svg.hpp"
-#include "seastrip/presentation/text_table.hpp"
-#include "seastrip/motion/seakeeping.hpp"
-#include "seastrip/section/half_circle.hpp"
-#include "seastrip/section/lewis.hpp"
-#include "seastrip/wave/dispersion.hpp"
+#include "seastrip/workflow/barge.hpp"
 
 namespace seastrip::cli {
 namespace {
@@ -139,215 +129,46 @@ HeaveAddedMassModel ca_model(CaOption c) {
   return HeaveAddedMassModel::dnv_seed;
 }
 
-struct Evaluation {
-  nlohmann::json json;
-  std::vector<std::string> warnings;
-};
-
-nlohmann::json response_json(const DofResponse& r, double heading_deg, double wave_omega) {
-  return {{"heading_deg", heading_deg},
-          {"wave_frequency", wave_omega},
-          {"encounter_frequency", r.encounter_frequency},
-          {"force_amplitude", std::abs(r.force)},
-          {"force_phase", std::arg(r.force)},
-          {"damping", r.damping},
-          {"damping_ratio", r.damping_ratio},
-          {"frequency_ratio", r.frequency_ratio},
-          {"daf", r.daf},
-          {"amplitude", r.amplitude},
-          {"phase", r.phase},
-          {"phase_lag", r.phase_lag}};
-}
-
-nlohmann::json validity_json(const Validity& v) {
-  return {{"wavelength", v.wavelength},
-          {"characteristic_dimension", v.characteristic_dimension},
-          {"long_wave", v.long_wave},
-          {"deep_water", v.deep_water},
-          {"wave_not_breaking", v.wave_not_breaking},
-          {"encounter_positive", v.encounter_positive},
-          {"roll_stable", v.roll_stable},
-          {"small_heave", v.small_heave},
-          {"small_roll", v.small_roll},
-          {"heave_limit", v.heave_limit},
-          {"roll_limit", v.roll_limit},
-          {"ok", v.ok()}};
-}
-
-Evaluation evaluate(const BargeCommandOptions& o) {
+// The closed-form job of the options (the CLI's checks first, so a missing
+// dimension is named as its option).
+workflow::BargeJob barge_job(const BargeCommandOptions& o) {
   require(o.length, "--length");
   require(o.breadth, "--breadth");
   require(o.draft, "--draft");
   require(o.kg, "--kg", false);
-  BargeParticulars p;
-  p.length = o.length;
-  p.breadth = o.breadth;
-  p.draft = o.draft;
-  p.kg = o.kg;
-  p.roll_gyration = std::isnan(o.roll_gyration) ? 0.35 * o.breadth : o.roll_gyration;
-  p.depth = o.depth;
-  BargeOptions bo;
-  bo.heave_added_mass = ca_model(o.ca);
-  if (!std::isnan(o.roll_added_coefficient))
-    bo.roll_added_inertia = RollAddedInertia::from_coefficient(o.roll_added_coefficient);
-  else if (o.roll_added_lewis) {
-    // The Lewis form of the rectangle (sigma = 1) at infinite frequency, the
-    // closed form of lewis.hpp: roll about the waterline point and the sway
-    // coupling, moved to G by the barge module. The frequency-free limit suits
-    // a model whose other added mass (heave, C_A) is frequency free too.
-    Environment env0;
-    env0.rho = o.rho;
-    env0.g = o.g;
-    const SectionCoefficients c = lewis_infinite_frequency(fit_lewis_form(o.breadth, o.draft, 1.0), env0);
-    bo.roll_added_inertia = RollAddedInertia::from_section(c.a44, c.a24, c.a22);
+  workflow::BargeJob job;
+  job.particulars.length = o.length;
+  job.particulars.breadth = o.breadth;
+  job.particulars.draft = o.draft;
+  job.particulars.kg = o.kg;
+  job.particulars.roll_gyration = o.roll_gyration;  // NaN: 0.35 B
+  job.particulars.depth = o.depth;
+  job.environment.rho = o.rho;
+  job.environment.g = o.g;
+  job.heave_added_mass = ca_model(o.ca);
+  if (!std::isnan(o.roll_added_coefficient)) {
+    job.roll_added_inertia = workflow::RollAddedInertiaModel::coefficient;
+    job.roll_added_value = o.roll_added_coefficient;
+  } else if (o.roll_added_lewis) {
+    job.roll_added_inertia = workflow::RollAddedInertiaModel::lewis;
+  } else if (!std::isnan(o.roll_added_inertia)) {
+    job.roll_added_inertia = workflow::RollAddedInertiaModel::total;
+    job.roll_added_value = o.roll_added_inertia;
   }
-  else if (!std::isnan(o.roll_added_inertia))
-    bo.roll_added_inertia = RollAddedInertia::from_total(o.roll_added_inertia);
-  Environment env;
-  env.rho = o.rho;
-  env.g = o.g;
-  const Barge barge(p, bo, env);
-
-  Evaluation out;
-  out.warnings = barge.warnings();
-  const auto& ca = barge.heave_added_mass_coefficient();
-  const double ca_seed = heave_added_mass_coefficient(HeaveAddedMassModel::dnv_seed, p.breadth, p.draft).value;
-  const double ca_image = heave_added_mass_coefficient(HeaveAddedMassModel::dnv_image, p.breadth, p.draft).value;
-  nlohmann::json& j = out.json;
-  j["particulars"] = {{"length", p.length}, {"breadth", p.breadth}, {"draft", p.draft},
-                      {"kg", p.kg}, {"roll_gyration", p.roll_gyration}, {"rho", env.rho}, {"g", env.g}};
-  j["hydrostatics"] = {{"volume", barge.displaced_volume()}, {"kb", barge.kb()},
-                       {"bm", barge.bm()}, {"gm", barge.gm()}};
-  j["heave"] = {{"mass", barge.mass()},
-                {"added_mass", barge.heave_added_mass()},
-                {"added_mass_model", std::string(to_string(bo.heave_added_mass))},
-                {"added_mass_coefficient", ca.value},
-                // The two readings of DNV-RP-H103 Table A-1 side by side (added_mass.hpp).
-                {"added_mass_coefficient_seed", ca_seed},
-                {"added_mass_coefficient_image", ca_image},
-                {"stiffness", barge.heave_stiffness()},
-                {"natural_period", barge.heave_natural_period()}};
-  const double roll_period = barge.roll_natural_period();
-  j["roll"] = {{"inertia", barge.roll_inertia()},
-               {"added_mass", barge.roll_added_inertia()},  // added inertia [kg m^2], key per DESIGN.md
-               {"stiffness", barge.roll_stiffness()},
-               {"natural_period", std::isnan(roll_period) ? nlohmann::json(nullptr) : nlohmann::json(roll_period)}};
-
+  job.heave_damping_ratio = std::isnan(o.damping_ratio) ? o.heave_damping_ratio : o.damping_ratio;
+  job.heave_radiated_damping = o.heave_radiated_damping;
+  job.roll_damping_ratio = std::isnan(o.damping_ratio) ? o.roll_damping_ratio : o.damping_ratio;
   if (!std::isnan(o.wave_period)) {
     require(o.wave_period, "--wave-period");
-    const double height = std::isnan(o.wave_height) ? 2.0 : o.wave_height;
-    if (!(height >= 0.0)) throw InputError("command line", "--wave-height", "must be >= 0");
-    RegularWave w;
-    w.amplitude = 0.5 * height;
-    w.omega = 2.0 * std::numbers::pi / o.wave_period;
+    workflow::BargeWave w;
+    w.height = std::isnan(o.wave_height) ? 2.0 : o.wave_height;
+    if (!(w.height >= 0.0)) throw InputError("command line", "--wave-height", "must be >= 0");
+    w.period = o.wave_period;
+    w.heading_deg = o.heading_deg;
     w.speed = o.speed;
-    // Without --heading each motion gets the seed's wave: heave with waves along
-    // the length (seed §3.5.5, here head seas), roll in beam seas (seed §3.6.5).
-    const double heave_heading = std::isnan(o.heading_deg) ? 180.0 : o.heading_deg;
-    const double roll_heading = std::isnan(o.heading_deg) ? 90.0 : o.heading_deg;
-    DampingSpec heave_d = DampingSpec::ratio(std::isnan(o.damping_ratio) ? o.heave_damping_ratio : o.damping_ratio);
-    if (o.heave_radiated_damping) {
-      // Seed eq. 3.39 with the radiated-wave ratio of Ursell's heaving
-      // semicircle of diameter B at the encounter frequency (the seed leaves the
-      // ratio to a forced-oscillation test; the half circle is its added-mass model).
-      const double we = std::abs(encounter_frequency(w.omega, o.speed, heave_heading * kDeg, env));
-      heave_d = DampingSpec::radiated_wave(solve_ursell_tasai(semicircle_form(0.5 * o.breadth), we, env).heave_wave_ratio);
-    }
-    const DampingSpec roll_d = DampingSpec::ratio(std::isnan(o.damping_ratio) ? o.roll_damping_ratio : o.damping_ratio);
-    w.heading = heave_heading * kDeg;
-    const BargeResponse rh = barge.respond(w, heave_d, roll_d);
-    BargeResponse rr = rh;
-    if (roll_heading != heave_heading) {
-      w.heading = roll_heading * kDeg;
-      rr = barge.respond(w, heave_d, roll_d);
-    }
-    j["wave"] = {{"height", height}, {"period", o.wave_period}, {"frequency", w.omega}, {"speed", o.speed}};
-    j["heave"].update(response_json(rh.heave, heave_heading, w.omega));
-    j["roll"].update(response_json(rr.roll, roll_heading, w.omega));
-    j["heave"]["validity"] = validity_json(rh.validity);
-    j["roll"]["validity"] = validity_json(rr.validity);
-    for (const std::vector<std::string>* ws : std::array<const std::vector<std::string>*, 2>{&rh.validity.warnings, &rr.validity.warnings})
-      for (const auto& w_text : *ws)
-        if (std::find(out.warnings.begin(), out.warnings.end(), w_text) == out.warnings.end())
-          out.warnings.push_back(w_text);
+    job.wave = w;
   }
-  j["warnings"] = out.warnings;
-  return out;
-}
-
-std::string fmt_or_dash(const nlohmann::json& v, const char* f, double scale = 1.0) {
-  if (v.is_null() || !v.is_number()) return "-";
-  const double x = v.get<double>() * scale;
-  if (std::isnan(x)) return "-";
-  return fmt::format(fmt::runtime(f), x);
-}
-
-std::string single_text(const nlohmann::json& j) {
-  const auto& p = j["particulars"];
-  const auto& h = j["heave"];
-  const auto& r = j["roll"];
-  std::string s;
-  s += fmt::format("barge L {:.2f} m, B {:.2f} m, D {:.2f} m, KG {:.2f} m, roll gyration {:.2f} m (rho {}, g {})\n",
-                   p["length"].get<double>(), p["breadth"].get<double>(), p["draft"].get<double>(),
-                   p["kg"].get<double>(), p["roll_gyration"].get<double>(), p["rho"].get<double>(),
-                   p["g"].get<double>());
-  const auto& hs = j["hydrostatics"];
-  s += fmt::format("volume {:.1f} m3, KB {:.3f} m, BM {:.3f} m, GM {:.3f} m\n", hs["volume"].get<double>(),
-                   hs["kb"].get<double>(), hs["bm"].get<double>(), hs["gm"].get<double>());
-  s += fmt::format("heave added mass: C_A {:.4f} ({}); DNV read as seed (a/b = B/D) {:.4f}, image (a/b = B/2D) {:.4f}\n\n",
-                   h["added_mass_coefficient"].get<double>(), h["added_mass_model"].get<std::string>(),
-                   h["added_mass_coefficient_seed"].get<double>(), h["added_mass_coefficient_image"].get<double>());
-  const auto row = [&](const char* name, const std::string& a, const std::string& b) {
-    s += fmt::format("  {:<22} {:>16} {:>16}\n", name, a, b);
-  };
-  row("", "heave", "roll");
-  row("mass / inertia", fmt_or_dash(h["mass"], "{:.4e}"), fmt_or_dash(r["inertia"], "{:.4e}"));
-  row("added mass / inertia", fmt_or_dash(h["added_mass"], "{:.4e}"), fmt_or_dash(r["added_mass"], "{:.4e}"));
-  row("stiffness", fmt_or_dash(h["stiffness"], "{:.4e}"), fmt_or_dash(r["stiffness"], "{:.4e}"));
-  row("natural period [s]", fmt_or_dash(h["natural_period"], "{:.3f}"), fmt_or_dash(r["natural_period"], "{:.3f}"));
-  if (j.contains("wave")) {
-    const auto& w = j["wave"];
-    s += fmt::format("\nwave H {:.2f} m, T {:.2f} s, speed {:.2f} m/s\n", w["height"].get<double>(),
-                     w["period"].get<double>(), w["speed"].get<double>());
-    row("heading [deg]", fmt_or_dash(h["heading_deg"], "{:.1f}"), fmt_or_dash(r["heading_deg"], "{:.1f}"));
-    row("encounter freq [rad/s]", fmt_or_dash(h["encounter_frequency"], "{:.4f}"), fmt_or_dash(r["encounter_frequency"], "{:.4f}"));
-    row("force amplitude", fmt_or_dash(h["force_amplitude"], "{:.4e}"), fmt_or_dash(r["force_amplitude"], "{:.4e}"));
-    row("damping ratio", fmt_or_dash(h["damping_ratio"], "{:.3f}"), fmt_or_dash(r["damping_ratio"], "{:.3f}"));
-    row("frequency ratio", fmt_or_dash(h["frequency_ratio"], "{:.3f}"), fmt_or_dash(r["frequency_ratio"], "{:.3f}"));
-    row("DAF", fmt_or_dash(h["daf"], "{:.3f}"), fmt_or_dash(r["daf"], "{:.3f}"));
-    row("amplitude [m | deg]", fmt_or_dash(h["amplitude"], "{:.4f}"), fmt_or_dash(r["amplitude"], "{:.3f}", 1.0 / kDeg));
-    row("phase on crest [deg]", fmt_or_dash(h["phase"], "{:.1f}", 1.0 / kDeg), fmt_or_dash(r["phase"], "{:.1f}", 1.0 / kDeg));
-    row("valid", h["validity"]["ok"].get<bool>() ? "yes" : "NO", r["validity"]["ok"].get<bool>() ? "yes" : "NO");
-  }
-  for (const auto& w : j["warnings"]) s += "  warning: " + w.get<std::string>() + "\n";
-  return s;
-}
-
-// Columns of the sweep table: (header, JSON path, format, scale).
-struct Column {
-  const char* header;
-  const char* dof;
-  const char* key;
-  const char* format;
-  double scale;
-};
-
-std::vector<Column> sweep_columns(bool with_wave) {
-  std::vector<Column> c{{"heave_Tn_s", "heave", "natural_period", "{:.4f}", 1.0},
-                        {"roll_Tn_s", "roll", "natural_period", "{:.4f}", 1.0},
-                        {"gm_m", "hydrostatics", "gm", "{:.4f}", 1.0},
-                        {"heave_CA", "heave", "added_mass_coefficient", "{:.4f}", 1.0}};
-  if (with_wave) {
-    c.push_back({"heave_force_N", "heave", "force_amplitude", "{:.5e}", 1.0});
-    c.push_back({"heave_daf", "heave", "daf", "{:.4f}", 1.0});
-    c.push_back({"heave_amp_m", "heave", "amplitude", "{:.5f}", 1.0});
-    c.push_back({"roll_moment_Nm", "roll", "force_amplitude", "{:.5e}", 1.0});
-    c.push_back({"roll_daf", "roll", "daf", "{:.4f}", 1.0});
-    c.push_back({"roll_amp_deg", "roll", "amplitude", "{:.4f}", 1.0 / kDeg});
-    c.push_back({"heave_valid", "heave", "validity", "", 1.0});
-    c.push_back({"roll_valid", "roll", "validity", "", 1.0});
-  }
-  return c;
+  return job;
 }
 
 // --compare: the strip engine on the same box, with half-circle (the same C_A
@@ -356,7 +177,7 @@ std::vector<Column> sweep_columns(bool with_wave) {
 // in head and beam seas, roll in beam seas). The strip runs get the closed
 // form's roll damping ratio as extra linear roll damping; in heave they have
 // their own radiation damping, the closed form its --heave-damping-ratio.
-nlohmann::json compare_with_strips(const BargeCommandOptions& o) {
+workflow::BargeComparison compare_with_strips(const BargeCommandOptions& o) {
   workflow::BargeComparisonInput in;
   in.particulars.length = o.length;
   in.particulars.breadth = o.breadth;
@@ -369,41 +190,7 @@ nlohmann::json compare_with_strips(const BargeCommandOptions& o) {
   in.environment.g = o.g;
   in.heave_damping_ratio = std::isnan(o.damping_ratio) ? o.heave_damping_ratio : o.damping_ratio;
   in.roll_damping_ratio = std::isnan(o.damping_ratio) ? o.roll_damping_ratio : o.damping_ratio;
-  return presentation::barge_comparison_json(workflow::compare_barge_with_strips(in));
-}
-
-std::string compare_text(const nlohmann::json& c) {
-  const auto& m = c["methods"];
-  presentation::TextTable t({"quantity", "closed form", "halfcircle", "lewis", "closefit"});
-  auto row = [&](const std::string& label, auto get, double scale, const char* f) {
-    std::vector<std::string> cells{label};
-    const double ref = get(m["closed_form"]) * scale;
-    for (const char* k : {"closed_form", "halfcircle", "lewis", "closefit"}) {
-      const double v = get(m[k]) * scale;
-      std::string cell = fmt::format(fmt::runtime(f), v);
-      if (std::string(k) != "closed_form" && std::isfinite(ref) && ref != 0.0)
-        cell += fmt::format(" ({:+.1f}%)", 100.0 * (v - ref) / ref);
-      cells.push_back(cell);
-    }
-    t.add_row(cells);
-  };
-  auto num = [](const char* key) { return [key](const nlohmann::json& j) { return j[key].is_number() ? j[key].get<double>() : std::nan(""); }; };
-  auto sub = [](const char* key, const char* field) {
-    return [key, field](const nlohmann::json& j) { return j[key][field].get<double>(); };
-  };
-  row("heave natural period [s]", num("heave_natural_period"), 1.0, "{:.3f}");
-  row("roll natural period [s]", num("roll_natural_period"), 1.0, "{:.3f}");
-  row("heave added mass [kg]", num("heave_added_mass"), 1.0, "{:.4e}");
-  row("roll added inertia [kg m2]", num("roll_added_inertia"), 1.0, "{:.4e}");
-  row("heave RAO peak, head seas [m/m]", sub("heave_peak_head", "amplitude"), 1.0, "{:.3f}");
-  row("  at period [s]", sub("heave_peak_head", "period"), 1.0, "{:.2f}");
-  row("heave RAO peak, beam seas [m/m]", sub("heave_peak_beam", "amplitude"), 1.0, "{:.3f}");
-  row("  at period [s]", sub("heave_peak_beam", "period"), 1.0, "{:.2f}");
-  row("roll RAO peak, beam seas [deg/m]", sub("roll_peak_beam", "amplitude"), 180.0 / std::numbers::pi, "{:.3f}");
-  row("  at period [s]", sub("roll_peak_beam", "period"), 1.0, "{:.2f}");
-  return fmt::format("\nclosed form against the strip engine on the same box ({} strips; differences from the closed form)\n",
-                     c["strips"].get<int>()) + t.str() +
-         "(the peaks are searched over omega = 0.1-2.5 rad/s; for the closed form the peak of a 1 m wave is the RAO)\n";
+  return workflow::compare_barge_with_strips(in);
 }
 
 // `seastrip barge CASE`: the dimensions, draft, KG, roll radius and density of
@@ -431,14 +218,15 @@ void run(const BargeCommandOptions& given) {
   if (o.compare) {
     if (!o.sweep.empty()) throw InputError("command line", "--compare", "cannot be combined with --sweep");
     if (o.output.format == Format::csv) throw InputError("command line", "--format", "csv needs --sweep");
-    Evaluation e = evaluate(o);
-    const nlohmann::json c = compare_with_strips(o);
+    const workflow::BargeEvaluation e = workflow::evaluate_barge(barge_job(o));
+    const workflow::BargeComparison c = compare_with_strips(o);
     if (o.output.format == Format::json) {
-      e.json["compare"] = c;
-      emit(o.output, to_text(e.json));
+      nlohmann::json j = presentation::barge_json(e);
+      j["compare"] = presentation::barge_comparison_json(c);
+      emit(o.output, to_text(j));
       warn(e.warnings);
     } else {
-      emit(o.output, single_text(e.json) + compare_text(c));
+      emit(o.output, presentation::barge_text(e) + presentation::barge_comparison_text(c));
       if (!o.output.path.empty()) warn(e.warnings);
     }
     return;
@@ -446,79 +234,58 @@ void run(const BargeCommandOptions& given) {
   if (o.sweep.empty()) {
     if (o.output.format == Format::csv)
       throw InputError("command line", "--format", "csv is a table: it needs --sweep");
-    const Evaluation e = evaluate(o);
+    const workflow::BargeEvaluation e = workflow::evaluate_barge(barge_job(o));
     if (o.output.format == Format::json) {
-      emit(o.output, to_text(e.json));
+      emit(o.output, to_text(presentation::barge_json(e)));
       warn(e.warnings);  // also under "warnings" in the JSON
     } else {
       // Text shows the warnings beside the result; to stderr only when the
       // text goes to a file, so a terminal does not show them twice.
-      emit(o.output, single_text(e.json));
+      emit(o.output, presentation::barge_text(e));
       if (!o.output.path.empty()) warn(e.warnings);
     }
     return;
   }
   const Sweep sweep = parse_sweep(o.sweep);
-  nlohmann::json rows = nlohmann::json::array();
+  std::vector<workflow::BargeEvaluation> rows;
   std::vector<std::string> warnings;
   for (double v : sweep.values) {
     BargeCommandOptions oi = o;
     set_parameter(oi, sweep.name, v);
-    Evaluation e = evaluate(oi);
-    for (const auto& w : e.warnings) warnings.push_back(fmt::format("{} = {:g}: {}", sweep.name, v, w));
-    rows.push_back(std::move(e.json));
+    rows.push_back(workflow::evaluate_barge(barge_job(oi)));
+    for (const auto& w : rows.back().warnings) warnings.push_back(fmt::format("{} = {:g}: {}", sweep.name, v, w));
   }
   const bool with_wave = !std::isnan(o.wave_period) || sweep.name == "wave-period";
   if (!o.plot.empty()) {
     // Natural periods and, with a wave, the amplitudes against the swept parameter.
-    auto series = [&](const char* label, const char* dof, const char* key, double scale) {
+    auto series = [&](const char* label, auto value) {
       presentation::PlotSeries ser;
       ser.label = label;
       ser.x = sweep.values;
-      for (const auto& row : rows) {
-        const auto& v = row[dof][key];
-        ser.y.push_back(v.is_number() ? v.get<double>() * scale : std::nan(""));
-      }
+      for (const auto& row : rows) ser.y.push_back(value(row));
       return ser;
     };
-    std::vector<presentation::PlotPanel> panels{{"natural periods", sweep.name, "s",
-                                       {series("heave", "heave", "natural_period", 1.0),
-                                        series("roll", "roll", "natural_period", 1.0)},
-                                       true}};
+    using E = workflow::BargeEvaluation;
+    std::vector<presentation::PlotPanel> panels{
+        {"natural periods", sweep.name, "s",
+         {series("heave", [](const E& e) { return e.heave_natural_period; }),
+          series("roll", [](const E& e) { return e.roll_natural_period; })},
+         true}};
     if (with_wave) {
-      panels.push_back({"heave amplitude", sweep.name, "m", {series("heave", "heave", "amplitude", 1.0)}, true});
-      panels.push_back({"roll amplitude", sweep.name, "deg", {series("roll", "roll", "amplitude", 1.0 / kDeg)}, true});
+      panels.push_back({"heave amplitude", sweep.name, "m",
+                        {series("heave", [](const E& e) { return e.response->heave.heave.amplitude; })}, true});
+      panels.push_back({"roll amplitude", sweep.name, "deg",
+                        {series("roll", [](const E& e) { return e.response->roll.roll.amplitude / kDeg; })}, true});
     }
     io::write_file_atomically(o.plot, presentation::plot_svg(panels, static_cast<int>(panels.size()),
-                                                   fmt::format("barge closed forms: sweep of {}", sweep.name)));
+                                                             fmt::format("barge closed forms: sweep of {}", sweep.name)));
   }
   if (o.output.format == Format::json) {
-    emit(o.output, to_text({{"sweep", {{"parameter", sweep.name}, {"values", sweep.values}}}, {"rows", rows}}));
+    nlohmann::json json_rows = nlohmann::json::array();
+    for (const auto& row : rows) json_rows.push_back(presentation::barge_json(row));
+    emit(o.output, to_text({{"sweep", {{"parameter", sweep.name}, {"values", sweep.values}}}, {"rows", json_rows}}));
   } else {
-    const auto columns = sweep_columns(with_wave);
-    const bool csv = o.output.format == Format::csv;
-    std::string s;
-    const auto cell = [&](const std::string& text, bool first) {
-      if (csv) s += (first ? "" : ",") + text;
-      else s += fmt::format("{:>15}", text);
-    };
-    cell(sweep.name, true);
-    for (const auto& c : columns) cell(c.header, false);
-    s += "\n";
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      cell(fmt::format("{:g}", sweep.values[i]), true);
-      for (const auto& c : columns) {
-        const auto& dof = rows[i][c.dof];
-        std::string text = "-";
-        if (dof.contains(c.key) && dof[c.key].is_object())
-          text = dof[c.key]["ok"].get<bool>() ? "yes" : "no";  // validity: details in JSON
-        else if (dof.contains(c.key))
-          text = fmt_or_dash(dof[c.key], c.format, c.scale);
-        cell(csv && text == "-" ? "" : text, false);
-      }
-      s += "\n";
-    }
-    emit(o.output, s);
+    emit(o.output, presentation::barge_sweep_table(sweep.name, sweep.values, rows, with_wave, o.output.format == Format::csv));
   }
   warn(warnings);
 }

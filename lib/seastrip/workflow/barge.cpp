@@ -1,5 +1,7 @@
 #include "seastrip/workflow/barge.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <fmt/format.h>
 #include <memory>
@@ -11,6 +13,8 @@
 #include "seastrip/geometry/slicer.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 #include "seastrip/section/half_circle.hpp"
+#include "seastrip/section/lewis.hpp"
+#include "seastrip/wave/dispersion.hpp"
 #include "seastrip/section/section_model.hpp"
 
 namespace seastrip::workflow {
@@ -81,6 +85,90 @@ BargeComparison compare_barge_with_strips(const BargeComparisonInput& in) {
     }
     m.warnings = r.warnings;
     out.methods.push_back(std::move(m));
+  }
+  return out;
+}
+
+BargeEvaluation evaluate_barge(const BargeJob& job) {
+  BargeParticulars p = job.particulars;
+  if (std::isnan(p.roll_gyration)) p.roll_gyration = 0.35 * p.breadth;
+  BargeOptions bo;
+  bo.heave_added_mass = job.heave_added_mass;
+  switch (job.roll_added_inertia) {
+    case RollAddedInertiaModel::half_circle: break;
+    case RollAddedInertiaModel::coefficient:
+      bo.roll_added_inertia = RollAddedInertia::from_coefficient(job.roll_added_value);
+      break;
+    case RollAddedInertiaModel::lewis: {
+      // The Lewis form of the rectangle (sigma = 1) at infinite frequency, the
+      // closed form of lewis.hpp: roll about the waterline point and the sway
+      // coupling, moved to G by the barge module. The frequency-free limit suits
+      // a model whose other added mass (heave, C_A) is frequency free too.
+      Environment env0;
+      env0.rho = job.environment.rho;
+      env0.g = job.environment.g;
+      const SectionCoefficients c = lewis_infinite_frequency(fit_lewis_form(p.breadth, p.draft, 1.0), env0);
+      bo.roll_added_inertia = RollAddedInertia::from_section(c.a44, c.a24, c.a22);
+      break;
+    }
+    case RollAddedInertiaModel::total: bo.roll_added_inertia = RollAddedInertia::from_total(job.roll_added_value); break;
+  }
+  Environment env;
+  env.rho = job.environment.rho;
+  env.g = job.environment.g;
+  const Barge barge(p, bo, env);
+
+  BargeEvaluation out;
+  out.particulars = p;
+  out.environment = env;
+  out.heave_added_mass_model = bo.heave_added_mass;
+  out.warnings = barge.warnings();
+  out.added_mass_coefficient_seed = heave_added_mass_coefficient(HeaveAddedMassModel::dnv_seed, p.breadth, p.draft).value;
+  out.added_mass_coefficient_image =
+      heave_added_mass_coefficient(HeaveAddedMassModel::dnv_image, p.breadth, p.draft).value;
+  out.volume = barge.displaced_volume();
+  out.kb = barge.kb();
+  out.bm = barge.bm();
+  out.gm = barge.gm();
+  out.heave_mass = barge.mass();
+  out.heave_added_mass = barge.heave_added_mass();
+  out.heave_added_mass_coefficient = barge.heave_added_mass_coefficient().value;
+  out.heave_stiffness = barge.heave_stiffness();
+  out.heave_natural_period = barge.heave_natural_period();
+  out.roll_inertia = barge.roll_inertia();
+  out.roll_added_inertia = barge.roll_added_inertia();
+  out.roll_stiffness = barge.roll_stiffness();
+  out.roll_natural_period = barge.roll_natural_period();
+
+  if (job.wave) {
+    const BargeWave& given = *job.wave;
+    BargeWaveResponse r;
+    r.wave = given;
+    RegularWave w;
+    w.amplitude = 0.5 * given.height;
+    w.omega = 2.0 * std::numbers::pi / given.period;
+    w.speed = given.speed;
+    r.omega = w.omega;
+    r.heave_heading_deg = std::isnan(given.heading_deg) ? 180.0 : given.heading_deg;
+    r.roll_heading_deg = std::isnan(given.heading_deg) ? 90.0 : given.heading_deg;
+    constexpr double rad = std::numbers::pi / 180.0;
+    DampingSpec heave_d = DampingSpec::ratio(job.heave_damping_ratio);
+    if (job.heave_radiated_damping) {
+      const double we = std::abs(encounter_frequency(w.omega, given.speed, r.heave_heading_deg * rad, env));
+      heave_d = DampingSpec::radiated_wave(solve_ursell_tasai(semicircle_form(0.5 * p.breadth), we, env).heave_wave_ratio);
+    }
+    const DampingSpec roll_d = DampingSpec::ratio(job.roll_damping_ratio);
+    w.heading = r.heave_heading_deg * rad;
+    r.heave = barge.respond(w, heave_d, roll_d);
+    r.roll = r.heave;
+    if (r.roll_heading_deg != r.heave_heading_deg) {
+      w.heading = r.roll_heading_deg * rad;
+      r.roll = barge.respond(w, heave_d, roll_d);
+    }
+    for (const std::vector<std::string>* ws : {&r.heave.validity.warnings, &r.roll.validity.warnings})
+      for (const auto& text : *ws)
+        if (std::find(out.warnings.begin(), out.warnings.end(), text) == out.warnings.end()) out.warnings.push_back(text);
+    out.response = std::move(r);
   }
   return out;
 }
