@@ -81,6 +81,10 @@ run barge.closed.json barge --length 91.44 --breadth 27.43 --draft 4 --kg 6.7 --
 run barge.compare barge --length 91.44 --breadth 27.43 --draft 4 --kg 6.7 --roll-gyration 9.6 --compare
 run barge.sweep barge --length 91.44 --breadth 27.43 --draft 4 --kg 6.7 --roll-gyration 9.6 --wave-height 2 --wave-period 8 \
   --sweep kg=5:9:5 --plot "$out/barge.sweep.svg"
+run barge.variants.radiated barge --length 91.44 --breadth 27.43 --draft 4 --kg 6.7 --wave-period 8 --heave-radiated-damping --roll-added-lewis
+run barge.variants.inertia.json barge --length 91.44 --breadth 27.43 --draft 4 --kg 6.7 --roll-added-inertia 1e7 --wave-period 9 --heading 135 --format json
+run barge.variants.sweep.csv barge --length 91.44 --breadth 27.43 --draft 4 --kg 6.7 --sweep wave-period=4:16:7 --format csv
+run barge.variants.sweep.json barge --length 91.44 --breadth 27.43 --draft 4 --kg 6.7 --sweep kg=5:20:4 --roll-added-coefficient 0.2 --format json
 run section.closefit section --method closefit --rectangle 20,5 --omega 0.3,0.6,0.9 --plot "$out/section.svg"
 run section.lewis.json section --method lewis --lewis 20,5,0.9 --omega 0.3,0.6,0.9 --format json
 run section.halfcircle section --method halfcircle --semicircle 5 --omega 0.3,0.6,0.9

@@ -1,5 +1,8 @@
 #include "seastrip/presentation/report.hpp"
 
+#include "seastrip/geometry/slicer.hpp"
+#include "seastrip/presentation/response.hpp"
+
 #include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -383,5 +386,30 @@ TextTable operability_table(const OperabilityResult& op) {
   return t;
 }
 
-}  // namespace seastrip::presentation
+std::string case_report_html(const workflow::CaseRun& run, const workflow::ReportExtras& extras,
+                             const std::optional<WaveSpectrum>& sea, const std::string& generator) {
+  ReportInput in{run.prepared, run.input, run.result};
+  in.generator = generator;
+  const MeshSlicer slicer(run.prepared.floating.mesh);
+  for (const Strip& s : run.prepared.strips) in.body_plan.push_back({s.x, slicer.cut_loops(s.x)});
+  in.profile = hull_profile(run.prepared.floating.mesh);
+  in.warnings = extras.warnings;
+  in.barge = extras.barge;
+  in.barge_note = extras.barge_note;
+  if (extras.operability) {
+    const workflow::CaseOperabilityResult& op = *extras.operability;
+    const auto& ob = *run.prepared.case_file.operability;
+    in.scatter = op.job.scatter;
+    in.operability = op.evaluated;
+    in.operability_label = fmt::format("Over {} ({} Hs x {} {}), {}.", ob.scatter.filename().string(), in.scatter->hs.size(),
+                                       in.operability->result.tp.size(), in.scatter->tz.empty() ? "Tp" : "Tz",
+                                       operability_sea_text(ob.options, op.viscous_roll_damping));
+  }
+  if (sea) {
+    in.spectrum = *sea;
+    in.spectrum_label = spectrum_label(*sea);
+  }
+  return report_html(in);
+}
 
+}  // namespace seastrip::presentation

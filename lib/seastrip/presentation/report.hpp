@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "seastrip/workflow/barge.hpp"
+#include "seastrip/workflow/report.hpp"
 #include "seastrip/workflow/prepared_case.hpp"
 #include "seastrip/presentation/svg.hpp"
 #include "seastrip/presentation/text_table.hpp"
@@ -41,6 +42,12 @@ struct ReportInput {
 };
 
 std::string report_html(const ReportInput& report);
+
+// The report of a run: its body plan and profile cut from the floating mesh,
+// the extras (barge comparison, operability) and, given a sea state, the
+// response spectra. `generator` names the program in the footer.
+std::string case_report_html(const workflow::CaseRun& run, const workflow::ReportExtras& extras,
+                             const std::optional<WaveSpectrum>& sea, const std::string& generator);
 
 // The tables that both the report and the CLI's text show, made in one place:
 // the hydrostatics by the mesh and by the strips side by side (with their
