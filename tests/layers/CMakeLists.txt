@@ -1,0 +1,1 @@
+seastrip_test(test_layers SOURCES test_layers.cpp)
