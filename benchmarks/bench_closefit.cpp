@@ -1,19 +1,7 @@
 // Frank close-fit: one section at 100 frequencies, the unit of work of a strip
 // theory run (cost per section-frequency = time per iteration / 100).
-// PDStrip spends ~2.7 ms per section-frequency; the target (issue 3) is 20x less,
-// <= 0.135 ms at 32 panels. Measured on the 2-core development machine (median of 5):
-// 0.12 / 0.41 / 1.7 ms at 16 / 32 / 64 panels with the direct wave term (complex
-// log and E1 series per pair, Eigen::PartialPivLU), 0.04 / 0.12-0.13 / 0.55 ms with
-// ln(-w) precomputed per section, batched Goertzel E1 series and the split-part
-// elimination (close_fit.cpp, exponential_integral.cpp).
-// Multi-contour / full-solve generalisation (one code path for all sections):
-// 32 panels 152.2M -> 153.1M instructions per 100 frequencies (callgrind, +0.6%),
-// CPU time unchanged within noise (0.13-0.14 ms on the loaded machine). Twin
-// semicircles (below), N = 16 / 32 per demihull half: 0.48-0.51 / 2.8-3.2 ms, more
-// than one hull of the same unknown count (P = 38 / 72) because the pairs across
-// the gap have |K w| beyond the batched series (12), where E1 takes the Lentz
-// continued fraction one pair at a time (55% of the instructions at N = 16). Full
-// (unsymmetric) solve of the semicircle, 2N panels: 0.08-0.10 / 0.33-0.40 ms.
+// The target and the measured history (per panel count, before and after each
+// change) are in docs/performance.md#bench_closefit.
 
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// Irregular seas and operability on the shipped North Sea barge (issue 6): one
+// Irregular seas and operability on the shipped North Sea barge (docs/performance.md#bench_operability): one
 // short-term response (13 headings, 3 points, 93 frequencies), the operability
 // over the IACS Rec. 34 diagram (17 Hs x 18 Tz, 4 criteria) by linear scaling,
 // and the same with Ikeda's viscous roll damping, where every sea state is

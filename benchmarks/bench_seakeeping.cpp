@@ -1,4 +1,4 @@
-// A full strip-theory run (issue 4 section 5): 40 strips x 100 frequencies x
+// A full strip-theory run (docs/performance.md#bench_seakeeping): 40 strips x 100 frequencies x
 // 13 headings on the Wigley I hull, split into its parts: the section solves
 // (once per strip and frequency, shared by all headings), the integration over
 // the length, and the 6x6 solves.

@@ -1,4 +1,4 @@
-// Slicing a 100k-triangle hull into 50 strips (issue 2, section 3; aim < 50 ms),
+// Slicing a 100k-triangle hull into 50 strips (aim < 50 ms, docs/performance.md#targets),
 // and the hydrostatics of the same mesh.
 #include <benchmark/benchmark.h>
 

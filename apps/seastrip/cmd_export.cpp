@@ -1,5 +1,5 @@
 // seastrip export CASE --format wamit|netcdf|pdstrip|gdf|nemoh|csv -o PATH:
-// a case's results (or its hull) in another program's files (issue 7). The
+// a case's results (or its hull) in another program's files (docs/conventions.md#interchange-formats). The
 // writers live in lib/seastrip/io and read one HydroDatabase; every output is
 // written under a temporary name and renamed, all files of one export together.
 #include <fmt/format.h>

@@ -2,7 +2,7 @@
 // Subcommands of the `seastrip` CLI. Each lives in cmd_<name>.cpp and only
 // parses options, calls the library and formats what it returns; physics stays
 // in lib/. Output goes through emit(), so every subcommand honours
-// `--format text|json|csv` and `-o FILE` the same way (DESIGN.md "CLI").
+// `--format text|json|csv` and `-o FILE` the same way (docs/design.md#cli).
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

@@ -27,7 +27,7 @@ std::vector<std::vector<double>> read_csv(const std::string& name) {
 
 TEST(BargeValidation, DnvTableAgreesWithTheIndependentPanelComputation) {
   // tests/data/rectangle_infinite_fluid_added_mass_CA.csv (copied from
-  // /work/shared/reference with its source line): DNV-RP-H103 Table A-1
+  // the project's reference data with its source line): DNV-RP-H103 Table A-1
   // 'Rectangle' as recalled, and a 1600-panel constant-source computation.
   // The file states the two agree within 0.6%; the library's constexpr table
   // must do the same (a typo in it would not). Tolerance 0.6% for that reason.

@@ -1,4 +1,4 @@
-// The `seastrip` command line run as a user runs it (issue 2 §5, §7, "Must
+// The `seastrip` command line run as a user runs it ("Must
 // show"): the binary is started as a subprocess, and its exit code, stdout and
 // stderr are checked. Hydrostatics of the shipped 100 x 20 x 5 m box against
 // the closed forms; sections as JSON, CSV and a body-plan SVG; every bad input
@@ -102,7 +102,7 @@ TEST(CliHydrostatics, JsonHasTheContractKeysAndTheBoxClosedForms) {
   for (const char* key : {"volume", "displacement_mass", "lcb", "lcf", "kb", "awp", "bmt", "bml", "gmt", "gml", "stiffness"})
     EXPECT_TRUE(j.contains(key)) << key;
 
-  // Closed forms of a box (issue 2 §4): V = LBT, KB = T/2, BMt = B^2/12T,
+  // Closed forms of a box: V = LBT, KB = T/2, BMt = B^2/12T,
   // BMl = L^2/12T, Awp = LB, LCB = LCF = 0 (body origin at mid-length).
   const double V = L * B * T, Awp = L * B, KB = T / 2, BMt = B * B / (12 * T), BMl = L * L / (12 * T);
   const double GMt = KB + BMt - KG, GMl = KB + BMl - KG;
@@ -532,11 +532,11 @@ TEST(CliUsage, UnknownSubcommandOptionOrFormat) {
 }
 
 
-// --------------------------------------------------------------- operability (issue 6 section 3)
+// --------------------------------------------------------------- operability
 
 const fs::path barge_case = hulls / "north-sea-barge" / "north-sea-barge.yaml";
 
-// ------------------------------------------------------------------ response (issue 6 section 2)
+// ------------------------------------------------------------------ response
 
 TEST(CliResponse, DeckWetnessAtPointsAboveTheWaterlineAndTheTwoPeakSpectrum) {
   const CliRun r = run({"response", barge_case.string(), "--hs", "3", "--tp", "8", "--format", "json"});
@@ -688,7 +688,7 @@ TEST(CliOperability, BadScatterOrNoOperabilityBlockFailWithWhere) {
 }
 
 
-// ------------------------------------------------------------ export (issue 7)
+// ------------------------------------------------------------ export
 
 // The box at a few frequencies and strips, with two speeds: quick to run.
 fs::path small_box_case(const TempDir& dir) {

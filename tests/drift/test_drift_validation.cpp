@@ -20,8 +20,8 @@
 //  - The North Sea barge (91.44 x 27.43 x 4.0 m) in beam seas: the sway
 //    drift per zeta_a^2 at lambda = 50, 100, 200 m, between the limits of no
 //    reflection and full reflection of a wall-sided hull, (1/2) rho g L.
-//  No added-resistance measurement of a ship hull (the S-175 of
-//  shared/reference/ships has offsets, VERES RAOs and measured motions, no
+//  No added-resistance measurement of a ship hull (the S-175 data
+//  at hand have offsets, VERES RAOs and measured motions, no
 //  added resistance) was found in the sources at hand.
 #include <gtest/gtest.h>
 

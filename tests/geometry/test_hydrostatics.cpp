@@ -1,4 +1,4 @@
-// Hydrostatics by the two routes against the closed forms (issue 2, section 4).
+// Hydrostatics by the two routes against the closed forms (docs/design.md#accuracy-targets).
 //
 // The mesh route is exact for the faceted surface it is given: on the box the
 // faceted surface *is* the hull, so the closed forms hold to rounding (1e-12

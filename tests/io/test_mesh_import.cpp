@@ -1,4 +1,4 @@
-// Mesh import through assimp (issue 2 §2): the same closed box written by hand
+// Mesh import through assimp: the same closed box written by hand
 // as ASCII STL, OBJ, PLY and OFF, and as binary STL by io::write_mesh, must
 // read back (after repair) as one closed surface enclosing L*B*D; hull.scale
 // turns a mesh in millimetres into metres; an opening below the waterline is

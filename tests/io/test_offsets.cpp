@@ -1,4 +1,4 @@
-// Offset tables (issue 2 §2): the seastrip plain-text format and PDStrip's
+// Offset tables: the seastrip plain-text format and PDStrip's
 // offset file, values and errors with line numbers.
 #include <gtest/gtest.h>
 

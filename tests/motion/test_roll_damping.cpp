@@ -1,4 +1,4 @@
-// Viscous roll damping (issue 6 section 1): Ikeda's components against the
+// Viscous roll damping: Ikeda's components against the
 // closed forms they must reduce to, Kawahara's regression, and the regular and
 // stochastic linearisation on the North Sea barge.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Viscous roll damping against published numbers (issue 6: "roll damping
+// Viscous roll damping against published numbers ("roll damping
 // components against published numbers").
 //  1. Kawahara, Maekawa & Ikeda (2009)'s simplified formulas against the
 //     authors' own program (tests/data/roll_damping/kawahara_fortran_reference.csv).

@@ -3,7 +3,7 @@
 //   J.M.J. Journee (1992), "Experiments and Calculations on 4 Wigley Hull
 //   Forms in Head Waves", TU Delft Ship Hydromechanics Laboratory, Report 0909.
 // The numbers are in tests/data/wigley/journee1992_*.csv, each with its table
-// and the public transcription it was copied from (issue 4, section 5).
+// and the public transcription it was copied from.
 //
 // What strip theory is expected to do on these hulls, and what is found:
 //  - zero speed, lambda/L >= 1 (the smooth part of the tank data; OpenHull's
@@ -26,7 +26,7 @@
 // B33'' = B33/(rho V) sqrt(L/g); B55'' = B55/(rho V L^2) sqrt(L/g); heave
 // z_a/zeta_a; pitch theta_a L/(2 pi zeta_a) (L, not the wave length); phases:
 // motion = amplitude cos(omega t + eps) against the wave at amidships. seastrip:
-// the same lead on the crest at the origin (mid-length, DESIGN.md); pitch bow
+// the same lead on the crest at the origin (mid-length, docs/conventions.md#complex-amplitudes-and-phase); pitch bow
 // down positive. The measured long-wave phases (eps_z ~ -5, eps_theta ~ 262 deg
 // at lambda/L = 2) are those of a bow-down pitch following the wave slope
 // (theta = k zeta_a sin(omega t), eps_theta = -90 = 270 deg in the limit), so the

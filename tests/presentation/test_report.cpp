@@ -1,4 +1,4 @@
-// Pictures and the HTML report (issue 7 section 2): the SVG drawings are
+// Pictures and the HTML report: the SVG drawings are
 // well-formed XML with the curves, ticks and legends asked for and no NaN in a
 // coordinate; the report is one self-contained page that headless Chromium
 // renders without console errors.

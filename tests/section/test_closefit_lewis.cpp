@@ -1,6 +1,6 @@
 // Close-fit on exact Lewis contours against the Ursell-Tasai multipole solution
 // of the same forms (lewis.hpp): two independent methods on one geometry. The
-// issue asks for 1% over 0.05 <= omega^2 B/(2g) <= 3 for sway, heave and roll;
+// accuracy target (docs/design.md#accuracy-targets) is 1% over 0.05 <= omega^2 B/(2g) <= 3 for sway, heave and roll;
 // the sway-roll coupling and the wave forces are checked the same way.
 // Tolerance: 1% of the mode's size max(|a|, |b|/omega) (the scale the multipole
 // truncation criterion uses), so that coefficients passing through zero (b22 at

@@ -28,7 +28,7 @@ using namespace closefit_test;
 std::vector<std::vector<std::string>> read_csv(const std::string& name) { return test::read_table(name).rows; }
 
 TEST(CloseFitValidation, SemicircleHeaveAgainstUrsellMultipoles) {
-  // 1%: the requirement; 64 panels on the half reach < 0.5% everywhere
+  // 1%: docs/design.md#accuracy-targets; 64 panels on the half reach < 0.5% everywhere
   // (the reference itself is converged to 1e-5, so all of it is ours).
   const double R = 1.0, A = 0.5 * pi * R * R;
   const CloseFit cf = close_fit(64);
@@ -78,7 +78,7 @@ TEST(CloseFitValidation, RectangleHighFrequencyHeaveAgainstDnv) {
   // half of its double body, a B x 2T rectangle in unbounded fluid moving across
   // its B side: a33(inf) = C_A rho pi (B/2)^2 / 2 with a/b = B/(2T) (DNV-RP-H103
   // Table A-1, DNV's C_A as recalled in the CSV, agreeing with its independent
-  // panel column within 0.6%). 1%: the requirement; corners clustered.
+  // panel column within 0.6%). 1%: docs/design.md#accuracy-targets; corners clustered.
   const auto rows = read_csv("rectangle_infinite_fluid_added_mass_CA.csv");
   std::map<double, double> ca;
   for (const auto& row : rows) ca[std::stod(row[0])] = std::stod(row[1]);
@@ -97,7 +97,7 @@ TEST(CloseFitValidation, RectangleHighFrequencyHeaveAgainstDnv) {
 // the bilges off and so always comes out low) and by close-fit (128 panels), against
 // DNV-RP-H103 Table A-1 (a/b = B/2T, CSV above, values as recalled; its independent
 // panel column beside it). Printed as a table for the README.
-//  - close-fit: within 1% of both columns for every row (the 1%; measured
+//  - close-fit: within 1% of both columns for every row (the 1% of docs/design.md#accuracy-targets; measured
 //    worst at B/T = 0.2, where the deep thin section's corners converge slowest:
 //    -0.36% against the panel column, -0.88% against DNV's recalled 2.23);
 //  - Lewis: its error against the panel column is pinned to the measured value to

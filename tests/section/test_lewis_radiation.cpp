@@ -24,7 +24,7 @@ struct Semicircle {
 };
 
 // Validation: tests/data/semicircle_heave_ursell_multipole_computed.csv
-// (Ursell 1949 method, 40-60 multipoles, converged to ~1e-5). The brief asks
+// (Ursell 1949 method, 40-60 multipoles, converged to ~1e-5). docs/design.md#accuracy-targets asks
 // for 1% over 0.05 <= KR <= 3; the computed reference is good to 1e-5, so we
 // hold a tighter 2e-4 (relative to the larger of a33_nd, b33_nd at that KR,
 // since b33 is small at both ends) and 1% on the wave ratio below 0.05.

@@ -1,5 +1,5 @@
-// Strip theory on a box barge against the seed report's closed forms (issue 4
-// section 5, issue 5 "Must show"): with half-circle strips at zero speed in head
+// Strip theory on a box barge against the seed report's closed forms
+// (docs/design.md#accuracy-targets): with half-circle strips at zero speed in head
 // seas, A33, C33, F3, the natural heave period and the heave RAO must equal the
 // closed forms to 1e-6 relative. They are the same physics integrated two ways
 // (the closed form analytically, the strips by exact per-strip integrals), so

@@ -1,6 +1,6 @@
 #pragma once
 // Reading the reference CSVs of tests/data (first line '#' = source, kept as
-// the files came from shared/reference; second line = column names). Shared by
+// the files came from the project's reference data; second line = column names). Shared by
 // the validation tests of every module.
 
 #include <fstream>

@@ -80,7 +80,7 @@ TEST(Spectrum, ZerothMomentIsHsSquaredOver16ByQuadrature) {
 }
 
 TEST(Spectrum, ZerothMomentOnASeakeepingGridWithinHalfAPercent) {
-  // Issue 6: m0 = Hs^2/16 within 0.5% on a reasonable grid. What is lost is the tail
+  // docs/design.md#accuracy-targets: m0 = Hs^2/16 within 0.5% on a reasonable grid. What is lost is the tail
   // above 5 rad/s (~1.25 (omega_p/5)^4 of m0 for the omega^-5 tail, <= 1.3e-3 for
   // Tp = 6 s), the Ochi-Hubble swell's part below 0.05 rad/s (nil) and the trapezoid's
   // O(h^2) error at the peak.
@@ -295,7 +295,7 @@ TEST(Torsethaugen, TailAboveTheGridIsTheOmegaToTheMinus4Tail) {
   // gamma; the peak factor is 1 that far out). For a 5 s wind sea that is 1.4% beyond the
   // seakeeping grid's 5 rad/s. Grid m0 plus that tail gives Hs^2/16 back to the trapezoid's
   // error at the peak: measured +3.0e-3 (Hs 4 Tp 5, gamma 3.7, where the grid has ~8 points
-  // per sigma omega_p), +1.5e-3 (4, 6), +1.0e-3 (1, 5), <= 3e-4 for the others; so the issue's
+  // per sigma omega_p), +1.5e-3 (4, 6), +1.0e-3 (1, 5), <= 3e-4 for the others; so the
   // 0.5%. Without the tail the 5 s seas miss by 0.6-1.3%, beyond it.
   const Eigen::ArrayXd omega = seakeeping_grid();
   for (auto [hs, tp] : {std::pair{1.0, 5.0}, {4.0, 5.0}, {4.0, 6.0}, {5.0, 10.0}, {2.0, 20.0}}) {

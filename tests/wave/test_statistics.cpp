@@ -58,7 +58,7 @@ TEST(Moments, StatisticsFromMomentsByHand) {
 
 TEST(Moments, FlatRaoReproducesTheWaveStatistics) {
   // |RAO| = 1: the response is the wave elevation, so 4 sqrt(m0) = Hs. On the 0.05..5
-  // rad/s seakeeping grid within the 0.5% (the omega^-5 tail above 5 rad/s holds
+  // rad/s seakeeping grid within the 0.5% of docs/design.md#accuracy-targets (the omega^-5 tail above 5 rad/s holds
   // 1.25 (omega_p/5)^4 = 4e-4 of m0 for Tp = 9 s; the peak's trapezoid error is smaller).
   const Eigen::ArrayXd omega = grid(0.05, 5.0, 400);
   for (double gamma : {1.0, 3.3, 6.0}) {

@@ -1,7 +1,7 @@
-// Case files (DESIGN.md "Interface contract"; issue 2 §7 "Bad input"): every
+// Case files (docs/design.md#interface-contract; errors: docs/design.md#rules): every
 // bad input is an InputError naming the file, the line and the field and
 // saying what was expected; valid files give the values written, and the
-// defaults of DESIGN.md where nothing is written.
+// defaults of docs/conventions.md#defaults where nothing is written.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,7 +46,7 @@ TEST(CaseFile, MinimalFileGetsTheDefaults) {
   EXPECT_EQ(c.loading.trim, 0.0);
   EXPECT_FALSE(c.loading.lcg.has_value());
   EXPECT_FALSE(c.loading.mass.has_value());
-  // DESIGN.md defaults: rho 1025, g 9.81, deep water; closefit, one heading
+  // docs/conventions.md#defaults: rho 1025, g 9.81, deep water; closefit, one heading
   // (head seas), zero speed.
   EXPECT_EQ(c.environment.rho, 1025.0);
   EXPECT_EQ(c.environment.g, 9.81);

@@ -15,7 +15,7 @@ namespace seastrip {
 // DNV-RP-H103 (2011), App. A, Table A-1, 'Rectangle' row: a 2D rectangle in
 // unbounded fluid, half-side a perpendicular to the motion, half-side b along
 // it, added mass per unit length C_A rho pi a^2. The values are as recalled in
-// /work/shared/reference/rectangle_infinite_fluid_added_mass_CA.csv (not re-read
+// tests/data/rectangle_infinite_fluid_added_mass_CA.csv (not re-read
 // from the RP); an independent constant-source panel computation in the same
 // file agrees with every entry within 0.6%.
 struct DnvRectangleEntry {

@@ -4,7 +4,7 @@
 // oscillator (seed §3.2: heave is symmetric, roll antisymmetric, so they do not
 // couple for a laterally symmetric hull).
 //
-// Axes and conventions as DESIGN.md: origin on the centreplane at the calm
+// Axes and conventions as docs/conventions.md: origin on the centreplane at the calm
 // waterline, mid-length; x forward, y to port, z up; the wave
 // zeta = zeta_a cos(w t - k (x cos(beta) + y sin(beta))), beta the direction of
 // travel (0 along +x, 90 deg beam seas towards port, 180 deg head seas);
@@ -43,7 +43,7 @@ struct RollAddedInertia {
   Kind kind = Kind::half_circle;
   double coefficient = 0;  // kind == coefficient: A44 = coefficient * I44
   // kind == sectional: per-unit-length section coefficients about the
-  // waterline point O (DESIGN.md conventions), transferred to G.
+  // waterline point O (docs/conventions.md#from-the-waterline-point-to-g), transferred to G.
   double a44_o = 0;  // [kg m]
   double a24_o = 0;  // [kg]
   double a22 = 0;    // [kg/m]

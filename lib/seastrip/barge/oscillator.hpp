@@ -3,8 +3,8 @@
 //   m x'' + b x' + c x = F(t)                                   (seed eq. 3.04-3.06),
 // shared by the barge's heave (x = z, m = M + a_z) and roll (x = phi,
 // m = I44 + A44): one concept, one place. Forcing is harmonic and written in
-// the project's complex convention F(t) = Re{F e^{i w t}} (DESIGN.md
-// "Conventions"); the seed's F0 sin(w t) is the special case F = -i F0.
+// the project's complex convention F(t) = Re{F e^{i w t}} (docs/conventions.md
+// #complex-amplitudes-and-phase); the seed's F0 sin(w t) is the special case F = -i F0.
 
 #include <complex>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Rigid-body degrees of freedom, numbered as in DESIGN.md: 1..6 = surge, sway,
+// Rigid-body degrees of freedom, numbered as in docs/conventions.md#degrees-of-freedom: 1..6 = surge, sway,
 // heave, roll, pitch, yaw (here 0-based indices). Rotations follow the right-hand
 // rule about x (forward), y (port), z (up): pitch is positive bow down.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The fluid and gravity a case runs in (DESIGN.md "Conventions": SI units,
+// The fluid and gravity a case runs in (docs/conventions.md#defaults: SI units,
 // defaults rho = 1025 kg/m^3, g = 9.81 m/s^2, deep water).
 
 #include <limits>

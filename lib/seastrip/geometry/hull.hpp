@@ -1,6 +1,6 @@
 #pragma once
 // A hull at a loading condition: the repaired surface mesh, moved into the
-// body frame of DESIGN.md (origin on the centreplane at the calm waterline at
+// body frame of docs/conventions.md (origin on the centreplane at the calm waterline at
 // mid-length, x forward, y to port, z up, so the waterplane is z = 0).
 
 #include <optional>

@@ -16,7 +16,7 @@ using Vertices = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 // A triangulated surface. Coordinates are in metres in the hull frame: x
-// forward, y to port, z up (DESIGN.md "Conventions"). Triangles are counter-
+// forward, y to port, z up (docs/conventions.md#axes-and-body-frame). Triangles are counter-
 // clockwise seen from outside (outward normals) once orient_outward() has run.
 struct TriangleMesh {
   Vertices vertices;

@@ -3,7 +3,7 @@
 // interchange writer (WAMIT, NetCDF, CSV) reads, so the files of one export
 // agree with each other by construction.
 //
-// Conventions are seastrip's (DESIGN.md): SI units, body frame x forward, y
+// Conventions are seastrip's (docs/conventions.md): SI units, body frame x forward, y
 // to port, z up; matrices and RAOs about the centre of gravity G; complex
 // amplitudes with e^{i omega t} and the phase relative to a wave crest at the
 // body origin; wave direction beta [rad] the direction of travel from +x

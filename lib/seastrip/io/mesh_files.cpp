@@ -18,7 +18,7 @@ TriangleMesh read_mesh(const std::filesystem::path& path, double scale) {
   if (!std::filesystem::exists(path, ec)) throw InputError(path.string(), "", "no such mesh file");
   if (std::filesystem::is_directory(path, ec)) throw InputError(path.string(), "", "is a directory, expected a mesh file");
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(path.string(), "", "the mesh file is empty");
-  if (is_panel_mesh_path(path)) return read_panel_mesh(path, scale);  // WAMIT .gdf, Nemoh .dat (issue 7)
+  if (is_panel_mesh_path(path)) return read_panel_mesh(path, scale);  // WAMIT .gdf, Nemoh .dat
   Assimp::Importer importer;
   // Triangulate polygons and bake node transforms into the vertices; vertex
   // merging and orientation are done by repair(), with our own tolerances.

@@ -1,5 +1,5 @@
 #pragma once
-// Wave scatter diagrams as CSV (issue 6 section 3):
+// Wave scatter diagrams as CSV:
 //
 //   # North Sea, all directions      <- comments: '#' to the end of a line
 //   Hs\Tp, 4.5, 5.5, 6.5             <- first row: a label cell, then the periods [s]

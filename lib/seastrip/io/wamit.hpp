@@ -19,7 +19,7 @@
 //
 // Phase: WAMIT takes every quantity as Re{X e^{i omega t}} with the incident
 // wave Re{A e^{i(omega t - k(x cos beta + y sin beta))}} (manual ch. 3), which
-// is seastrip's convention (DESIGN.md), so Re, Im are ours as they are and
+// is seastrip's convention (docs/conventions.md), so Re, Im are ours as they are and
 // Pha = arg(X) in degrees, a lead on the crest at the origin. No conjugation.
 //
 // Reference point: seastrip's matrices and RAOs are about G, so the files are

@@ -1,5 +1,5 @@
 #pragma once
-// Viscous roll damping (issue 6 section 1). The data a case gives; the
+// Viscous roll damping. The data a case gives; the
 // component method (Ikeda, Himeno & Tanaka 1978; Himeno 1981) and the
 // simplified regression (Kawahara, Maekawa & Ikeda 2009), both as an
 // equivalent linear B44 for a harmonic roll of given amplitude and frequency.

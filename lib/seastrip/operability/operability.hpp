@@ -1,5 +1,5 @@
 #pragma once
-// Operability (issue 6 section 3): criteria on the short-term responses of a
+// Operability: criteria on the short-term responses of a
 // seakeeping run, checked sea state by sea state over a wave scatter diagram;
 // relative motion (PointResponse) for deck wetness; design accelerations of cargo for
 // seafastening.

@@ -1,6 +1,6 @@
 #pragma once
 // JSON forms of seastrip's results, with the keys of the interface contract
-// (DESIGN.md "CLI"). SI units, radians.
+// (docs/design.md#interface-contract). SI units, radians.
 
 #include <nlohmann/json.hpp>
 

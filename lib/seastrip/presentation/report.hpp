@@ -1,5 +1,5 @@
 #pragma once
-// `seastrip report`: one self-contained HTML page about a case (issue 7 §2):
+// `seastrip report`: one self-contained HTML page about a case:
 // particulars, hydrostatics, body plan, strip layout, natural periods and
 // damping ratios, coefficient and RAO plots, response spectra when a sea state
 // is given, the closed-form barge comparison where the hull is a box, and the

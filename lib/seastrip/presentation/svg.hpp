@@ -83,7 +83,7 @@ std::string plot_svg(const std::vector<PlotPanel>& panels, int columns, const st
 // a curve point at angle theta lies in the direction theta measured from the
 // bow (+x, the top) towards port (+y, the left), i.e. anticlockwise from the
 // top. With theta the wave heading beta (the direction the waves travel,
-// DESIGN.md), 0 deg (following seas) is at the top, 180 deg (head seas) at the
+// docs/conventions.md#wave-heading), 0 deg (following seas) is at the top, 180 deg (head seas) at the
 // bottom and 90 deg (beam seas travelling to port) on the left: each point
 // sits where the waves go. Angle labels are in degrees.
 struct PolarCurve {

@@ -1,8 +1,8 @@
 #pragma once
-// The one interface every 2D section method implements (DESIGN.md: SectionModel
-// = HalfCircle | Lewis (Ursell-Tasai) | CloseFit (Frank)).
+// The one interface every 2D section method implements (docs/design.md#section:
+// SectionModel = HalfCircle | Lewis (Ursell-Tasai) | CloseFit (Frank)).
 //
-// Conventions (DESIGN.md "Conventions"):
+// Conventions (docs/conventions.md#section-coefficients):
 //  - per unit length, about the point where the centreplane meets the calm
 //    waterline (y = 0, z = 0), y to port, z up;
 //  - complex amplitudes with e^{i omega t}: x(t) = Re{X e^{i omega t}};
@@ -73,7 +73,7 @@ class SectionSolution {
  public:
   virtual ~SectionSolution() = default;
   virtual const SectionCoefficients& coefficients() const = 0;
-  // Wave force for the wave direction beta [rad] (DESIGN.md convention).
+  // Wave force for the wave direction beta [rad] (docs/conventions.md#wave-heading).
   virtual SectionWaveForce wave_force(double heading_rad) const = 0;
   // With forward speed the section oscillates at the encounter frequency
   // (coefficients().omega) while the incident wave has its own frequency

@@ -1,6 +1,6 @@
 #pragma once
 // Linear (Airy) wave dispersion and encounter frequency.
-// Conventions (DESIGN.md): zeta = zeta_a cos(omega t - k (x cos beta + y sin beta)),
+// Conventions (docs/conventions.md#incident-wave): zeta = zeta_a cos(omega t - k (x cos beta + y sin beta)),
 // beta the direction the waves travel measured from +x (180 deg = head seas).
 
 #include <complex>

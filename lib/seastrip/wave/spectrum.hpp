@@ -218,7 +218,7 @@ double significant_wave_height(const WaveSpectrum& spectrum);
 // form is evaluated with boost::math::tgamma_ratio so that s of thousands does not overflow.)
 struct CosineSpreading {
   double s;               // spreading exponent s [-], > 0; s -> infinity is long-crested
-  double mean_direction;  // theta_m [rad], a direction of wave travel (DESIGN.md beta)
+  double mean_direction;  // theta_m [rad], a direction of wave travel (docs/conventions.md#wave-heading)
 
   CosineSpreading(double s_, double mean_direction_);
   double normalisation() const noexcept;  // C(s)

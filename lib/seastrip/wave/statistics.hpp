@@ -45,7 +45,7 @@ SpectralMoments spectral_moments(const Eigen::ArrayXd& omega, const Eigen::Array
 
 // Moments in encounter frequency of a response whose spectrum in *wave* frequency is
 // response_wave_spectrum(omega) = |RAO|^2 S(omega) (RAO evaluated for the ship's speed and
-// heading), ship speed U along +x and wave direction beta (DESIGN.md), deep water:
+// heading), ship speed U along +x and wave direction beta (docs/conventions.md#wave-heading), deep water:
 //   omega_e = omega - omega^2 U cos(beta) / g.
 // Each wave component keeps its energy when its frequency is Doppler-shifted,
 // S_r(omega_e) |d omega_e| = |RAO|^2 S(omega) d omega, so

@@ -1,5 +1,5 @@
 #pragma once
-// Case files (YAML), per the interface contract in DESIGN.md. Every key is
+// Case files (YAML), per the interface contract of docs/design.md. Every key is
 // checked: an unknown key, a value of the wrong type or out of range is an
 // InputError naming the file, the line and the field, and listing what is
 // accepted there.
@@ -46,7 +46,7 @@ struct Appendages {
   std::vector<BilgeKeel> bilge_keels;  // each a port-starboard pair
 };
 
-// `operability:` (issue 6): the criteria and the sea-state model; the scatter
+// `operability:`: the criteria and the sea-state model; the scatter
 // diagram is a file (given here or on the command line).
 struct OperabilitySection {
   OperabilityOptions options;
