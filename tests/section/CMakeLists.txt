@@ -12,3 +12,5 @@ seastrip_test(test_half_circle SOURCES test_half_circle.cpp LINK seastrip_sectio
 # Asymmetric contours (full solve), twin hulls, submerged loops.
 seastrip_test(test_closefit_multi SOURCES test_closefit_multi.cpp LINK seastrip_section)
 seastrip_test(test_closefit_catamaran SOURCES test_closefit_catamaran.cpp LINK seastrip_strip)
+# Finite depth: the Green function and the section solvers in water of finite depth.
+seastrip_test(test_finite_depth_green SOURCES test_finite_depth_green.cpp LINK seastrip_section)

@@ -1,6 +1,8 @@
 #include "seastrip/wave/dispersion.hpp"
 
 #include <boost/math/tools/roots.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -39,6 +41,45 @@ double wavenumber(double omega, const Environment& env) {
 }
 
 double phase_speed(double omega, const Environment& env) { return omega / wavenumber(omega, env); }
+
+double group_velocity(double omega, const Environment& env) {
+  if (!(omega > 0.0)) throw Error("group velocity: the frequency must be positive");
+  const double k = wavenumber(omega, env);
+  if (env.deep_water() || k * env.depth > 19.0) return 0.5 * env.g / omega;
+  const double two_kh = 2.0 * k * env.depth;
+  return 0.5 * omega / k * (1.0 + two_kh / std::sinh(two_kh));
+}
+
+std::vector<double> evanescent_wavenumbers(double omega, const Environment& env, int n) {
+  if (env.deep_water()) throw Error("evanescent modes exist in finite depth only");
+  const double h = env.depth;
+  if (!(h > 0.0)) throw Error("water depth must be positive");
+  const double K = omega * omega / env.g;
+  std::vector<double> roots;
+  roots.reserve(static_cast<std::size_t>(std::max(n, 0)));
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  for (int m = 1; m <= n; ++m) {
+    // In u = k h: f(u) = u sin u + K h cos u, which has the root of u tan u = -K h
+    // and no pole in ((m - 1/2) pi, m pi); f changes sign between the ends.
+    const double lo = (m - 0.5) * pi, hi = m * pi;
+    const double Kh = K * h;
+    auto f = [Kh](double u) { return u * std::sin(u) + Kh * std::cos(u); };
+    double a = lo, b = hi;
+    if (f(a) == 0.0) {
+      roots.push_back(a / h);
+      continue;
+    }
+    if (f(b) == 0.0 || Kh == 0.0) {
+      roots.push_back(b / h);
+      continue;
+    }
+    std::uintmax_t iterations = 200;
+    const auto r = boost::math::tools::toms748_solve(f, a, b, boost::math::tools::eps_tolerance<double>(52),
+                                                     iterations);
+    roots.push_back(0.5 * (r.first + r.second) / h);
+  }
+  return roots;
+}
 
 double encounter_frequency(double omega, double speed, double heading_rad,
                            const Environment& env) {

@@ -4,6 +4,7 @@
 // beta the direction the waves travel measured from +x (180 deg = head seas).
 
 #include <complex>
+#include <vector>
 
 #include "seastrip/core/environment.hpp"
 
@@ -19,6 +20,19 @@ double wavenumber(double omega, const Environment& env);
 
 // Phase speed omega / k [m/s].
 double phase_speed(double omega, const Environment& env);
+
+// Group velocity d omega / dk [m/s] (Wehausen & Laitone 1960, Surface Waves, sec. 17):
+//   C_g = (omega / 2k) (1 + 2kh / sinh 2kh),  deep water g / (2 omega),
+// the speed at which the wave energy E = rho g zeta_a^2 / 2 per unit area travels.
+double group_velocity(double omega, const Environment& env);
+
+// The first n roots k_1 < k_2 < ... of the evanescent (local) modes of finite
+// depth h, k_m tan(k_m h) = -K with K = omega^2 / g (John 1950; Wehausen &
+// Laitone 1960 sec. 13): k_m lies in ((m - 1/2) pi / h, m pi / h), where
+// k tan kh increases from -inf to 0, so each interval holds exactly one root,
+// found by bracketed TOMS 748 (Boost.Math). The modes cos k_m (z + h) e^{-k_m |y|}
+// decay away from a source. Throws Error for deep water or h <= 0.
+std::vector<double> evanescent_wavenumbers(double omega, const Environment& env, int n);
 
 // Encounter frequency omega_e = omega - k U cos(beta) (seed eq. 3.29, where the
 // sign of the cos term follows from beta being the direction of wave travel:

@@ -1,0 +1,228 @@
+#include "seastrip/section/finite_depth_green.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <boost/math/special_functions/expint.hpp>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "seastrip/core/error.hpp"
+#include "seastrip/wave/dispersion.hpp"
+
+namespace seastrip {
+namespace {
+
+using cd = std::complex<double>;
+constexpr double pi = std::numbers::pi;
+constexpr int gauss_points = 16;
+
+// Gauss-Legendre abscissae and weights on [-1, 1] (Newton on P_n from the
+// Chebyshev guesses; Abramowitz & Stegun 25.4.29), made once.
+struct GaussLegendre {
+  std::array<double, gauss_points> x{}, w{};
+  GaussLegendre() {
+    const int n = gauss_points;
+    for (int i = 0; i < n; ++i) {
+      double t = std::cos(pi * (i + 0.75) / (n + 0.5));
+      double dp = 0.0;
+      for (int it = 0; it < 100; ++it) {
+        double p0 = 1.0, p1 = t;
+        for (int k = 2; k <= n; ++k) {
+          const double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
+          p0 = p1;
+          p1 = p2;
+        }
+        dp = n * (t * p1 - p0) / (t * t - 1.0);
+        const double step = p1 / dp;
+        t -= step;
+        if (std::abs(step) < 1e-16) break;
+      }
+      x[static_cast<std::size_t>(i)] = t;
+      w[static_cast<std::size_t>(i)] = 2.0 / ((1.0 - t * t) * dp * dp);
+    }
+  }
+};
+
+const GaussLegendre& gauss_legendre() {
+  static const GaussLegendre rule;
+  return rule;
+}
+
+// The propagating wavenumber for K = omega^2 / g (with g = 1, omega = sqrt K).
+double propagating(double K, double h) {
+  Environment unit;
+  unit.g = 1.0;
+  unit.depth = h;
+  return wavenumber(std::sqrt(K), unit);
+}
+
+// C_k(z) = e^{-kh} cosh k(z + h) and S_k(z) = e^{-kh} sinh k(z + h).
+double cosh_mode(double k, double z, double h) { return 0.5 * (std::exp(k * z) + std::exp(-k * (z + 2.0 * h))); }
+double sinh_mode(double k, double z, double h) { return 0.5 * (std::exp(k * z) - std::exp(-k * (z + 2.0 * h))); }
+
+}  // namespace
+
+FiniteDepthRemainder::FiniteDepthRemainder(double K, double depth, double reach, double deepest)
+    : K_(K), h_(depth) {
+  if (!(depth > 0.0) || !std::isfinite(depth))
+    throw Error(fmt::format("finite-depth Green function: the depth must be positive and finite (got {} m)", depth));
+  if (!(K > 0.0)) throw Error(fmt::format("finite-depth Green function: K = omega^2/g must be > 0 (got {})", K));
+  if (!(deepest >= 0.0 && deepest <= depth))
+    throw Error(fmt::format("finite-depth Green function: points down to {} m below the surface in water {} m deep",
+                            deepest, depth));
+  const double h = depth;
+  const double l = 2.0 * h - deepest;  // decay length of the integrand (>= h)
+  const double k_decay = 27.0 / l;
+  const bool infinite = std::isinf(K);
+  k0_ = infinite ? std::numeric_limits<double>::infinity() : propagating(K, h);
+  const bool poles = !infinite && 0.5 * K <= k_decay;
+  const double k_end = poles ? std::max(k_decay, 1.5 * k0_) : k_decay;
+  const double reach_ = std::max(reach, 1e-6 * h);
+  const double first = 0.5 * pi / h;
+  // Widest interval at k: 16-point Gauss-Legendre integrates e^{i theta} over a
+  // phase span Theta with an error ~ (Theta/2)^32 / 32!; where the integrand's
+  // envelope has decayed to e^{-k l}, that error may grow by e^{k l} for the same
+  // absolute error 1e-11: Theta / 2 = (1e-11 32! e^{k l})^{1/32}.
+  auto widest = [&](double k) { return 2.0 * std::exp((56.2 + k * l) / 32.0) / reach_; };
+
+  // The poles are not interval ends: subtracted, the integrand is analytic there,
+  // and a node never comes closer to a pole than round-off allows to matter (the
+  // error of a node at distance d is ~ eps w / d, w its weight).
+  const std::vector<double> marks{0.0, k_end};
+
+  const GaussLegendre& gl = gauss_legendre();
+  const double two_h = 2.0 * h;
+  double sum_K = 0.0, sum_0 = 0.0, sum_minus = 0.0, regulariser = 0.0;
+  nodes_.reserve(200);
+  for (std::size_t m = 0; m + 1 < marks.size(); ++m) {
+    const double a_end = marks[m], b_end = marks[m + 1];
+    double x = a_end;
+    while (x < b_end) {
+      const double width = std::min(widest(x), std::max(first, x));
+      double next = x + width;
+      if (next > b_end - 0.1 * width) next = b_end;
+      const double half = 0.5 * (next - x), mid = 0.5 * (next + x);
+      for (int i = 0; i < gauss_points; ++i) {
+        const double k = mid + half * gl.x[static_cast<std::size_t>(i)];
+        const double w = half * gl.w[static_cast<std::size_t>(i)];
+        const double e2 = std::exp(-two_h * k);
+        double p = 0.0, q = 0.0;
+        if (infinite) {
+          p = -1.0 / k;
+          q = 4.0 / (k * (1.0 + e2));
+        } else {
+          const double D = (k - K) - (k + K) * e2;
+          p = (k + K) / (k * (k - K));
+          q = -4.0 * (k + K) / (k * D);
+        }
+        nodes_.push_back({k, cd(w * p, 0.0), cd(w * q, 0.0)});
+        regulariser += w * std::exp(-k * l) / k;
+        if (poles) {
+          sum_K += w / (k - K);
+          sum_0 += w / (k - k0_);
+          sum_minus += w / (k + k0_);
+        }
+      }
+      x = next;
+    }
+  }
+  constant_ = -regulariser - boost::math::expint(1, k_end * l) - std::log(l);
+  if (poles) {
+    const double x0 = k0_ * h;
+    gamma0_ = 8.0 * pi / (-std::expm1(-4.0 * x0) + 4.0 * x0 * std::exp(-2.0 * x0));
+    const double r0 = -gamma0_ / pi;  // residue of q at k0
+    nodes_.push_back({K, cd(2.0 * (std::log((k_end - K) / K) - sum_K), -2.0 * pi), cd(0.0, 0.0)});
+    // q is even in k but for the factor (k + K)/k and the e^{-kh} of C: it also has a
+    // pole at -k0, outside [0, k_end] but close to it when k0 h is small (long
+    // waves in shallow water), where it would spoil the first intervals. Its
+    // residue in q C C cos kX is r0 (K - k0)/(K + k0) e^{2 k0 h} C0 C0 cos k0 X
+    // (D'(-k0) = -e^{2 k0 h} D'(k0), C_{-k} = e^{2kh} C_k), subtracted the same way
+    // where e^{2 k0 h} does not amplify round-off (k0 h < 2; beyond, the pole is
+    // farther than 2/h from the interval and the grading copes).
+    double b0 = r0 * (std::log((k_end - k0_) / k0_) - sum_0);
+    if (k0_ * h < 2.0)
+      b0 += r0 * (K - k0_) / (K + k0_) * std::exp(2.0 * k0_ * h) * (std::log((k_end + k0_) / k0_) - sum_minus);
+    nodes_.push_back({k0_, cd(0.0, 0.0), cd(b0, gamma0_)});
+  } else if (!infinite) {
+    gamma0_ = 8.0 * pi;  // k0 h > 27: the deep-water value to e^{-54}
+  }
+}
+
+GreenValue FiniteDepthRemainder::operator()(const Point2& p, const Point2& q) const {
+  const double X = p.x() - q.x();
+  const double z = p.y(), zeta = q.y();
+  GreenValue g;
+  g.value = constant_;
+  for (const FiniteDepthNode& n : nodes_) {
+    const double k = n.k;
+    const double c = std::cos(k * X), s = std::sin(k * X);
+    const double ee = std::exp(k * (z + zeta));
+    const double cz = cosh_mode(k, z, h_), sz = sinh_mode(k, z, h_), cq = cosh_mode(k, zeta, h_);
+    const cd vertical = n.a * ee + n.b * cz * cq;
+    const cd vertical_dz = k * (n.a * ee + n.b * sz * cq);
+    g.value += vertical * c;
+    g.d_dy += -k * s * vertical;
+    g.d_dz += vertical_dz * c;
+  }
+  return g;
+}
+
+GreenValue finite_depth_green(const Point2& field, const Point2& source, double K, double depth) {
+  GreenValue g;
+  const double dy = field.x() - source.x();
+  if (std::isinf(K)) {
+    const double dz = field.y() - source.y(), sz = field.y() + source.y();
+    const double r2 = dy * dy + dz * dz, ri2 = dy * dy + sz * sz;
+    g.value = 0.5 * std::log(r2 / ri2);
+    g.d_dy = dy / r2 - dy / ri2;
+    g.d_dz = dz / r2 - sz / ri2;
+  } else {
+    g = deep_water_green(field, source, K);
+  }
+  const double bz = field.y() + source.y() + 2.0 * depth;  // to the image in the bottom
+  const double rb2 = dy * dy + bz * bz;
+  g.value += 0.5 * std::log(rb2);
+  g.d_dy += dy / rb2;
+  g.d_dz += bz / rb2;
+  const double deepest = std::max(-field.y(), -source.y());
+  const FiniteDepthRemainder remainder(K, depth, std::max(std::abs(dy), 1e-3 * depth), deepest);
+  const GreenValue d = remainder(field, source);
+  g.value += d.value;
+  g.d_dy += d.d_dy;
+  g.d_dz += d.d_dz;
+  return g;
+}
+
+GreenValue finite_depth_green_series(const Point2& field, const Point2& source, double K, double depth,
+                                     int modes) {
+  const double h = depth;
+  const double dy = field.x() - source.x();
+  const double X = std::abs(dy), sign = dy < 0.0 ? -1.0 : 1.0;
+  const double z = field.y(), zeta = source.y();
+  const double k0 = propagating(K, h);
+  const double x0 = k0 * h;
+  const double gamma0 = 8.0 * pi / (-std::expm1(-4.0 * x0) + 4.0 * x0 * std::exp(-2.0 * x0));
+  GreenValue g;
+  // Propagating mode: i gamma_0 C0(z) C0(zeta) e^{-i k0 X}.
+  const cd wave = cd(0.0, gamma0) * std::polar(1.0, -k0 * X);
+  const double cq0 = cosh_mode(k0, zeta, h);
+  g.value = wave * cosh_mode(k0, z, h) * cq0;
+  g.d_dy = cd(0.0, -k0 * sign) * g.value;
+  g.d_dz = wave * k0 * sinh_mode(k0, z, h) * cq0;
+  Environment unit;
+  unit.g = 1.0;
+  unit.depth = h;
+  for (double kn : evanescent_wavenumbers(std::sqrt(K), unit, modes)) {
+    const double Nn = 0.5 * h + std::sin(2.0 * kn * h) / (4.0 * kn);
+    const double amp = -pi / (kn * Nn) * std::exp(-kn * X) * std::cos(kn * (zeta + h));
+    g.value += amp * std::cos(kn * (z + h));
+    g.d_dy += -kn * sign * amp * std::cos(kn * (z + h));
+    g.d_dz += -kn * amp * std::sin(kn * (z + h));
+  }
+  return g;
+}
+
+}  // namespace seastrip
