@@ -46,6 +46,31 @@ struct GaussLegendre {
   }
 };
 
+struct GaussLegendre8 {
+  std::array<double, 8> x{}, w{};
+  GaussLegendre8() {
+    const int n = 8;
+    for (int i = 0; i < n; ++i) {
+      double t = std::cos(pi * (i + 0.75) / (n + 0.5));
+      double dp = 0.0;
+      for (int it = 0; it < 100; ++it) {
+        double p0 = 1.0, p1 = t;
+        for (int k = 2; k <= n; ++k) {
+          const double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
+          p0 = p1;
+          p1 = p2;
+        }
+        dp = n * (t * p1 - p0) / (t * t - 1.0);
+        const double step = p1 / dp;
+        t -= step;
+        if (std::abs(step) < 1e-16) break;
+      }
+      x[static_cast<std::size_t>(i)] = t;
+      w[static_cast<std::size_t>(i)] = 2.0 / ((1.0 - t * t) * dp * dp);
+    }
+  }
+};
+
 const GaussLegendre& gauss_legendre() {
   static const GaussLegendre rule;
   return rule;
@@ -65,68 +90,95 @@ double sinh_mode(double k, double z, double h) { return 0.5 * (std::exp(k * z) -
 
 }  // namespace
 
-FiniteDepthRemainder::FiniteDepthRemainder(double K, double depth, double reach, double deepest)
-    : K_(K), h_(depth) {
+namespace {
+
+// 16-point Gauss-Legendre integrates e^{i theta} over a phase span Theta with an
+// error ~ (Theta/2)^32 / 32!, 8-point with (Theta/2)^16 / 16!. Where the
+// integrand's envelope has decayed to e^{-k l}, that error may grow by e^{k l}
+// for the same absolute error 1e-10: the widest span is
+// Theta / 2 = (1e-10 n! e^{k l})^{1/n}, n = 32 resp. 16.
+double widest_span(int points, double kl) {
+  return points == 16 ? 2.0 * std::exp((58.5 + kl) / 32.0) : 2.0 * std::exp((7.6 + kl) / 16.0);
+}
+
+// Appends the Gauss-Legendre nodes of [x0, x1]: intervals graded from k = 0
+// (widths `first`, then doubling: the integrand's nearest complex singularities
+// are at +-i k_1, k_1 > pi/(2h)), no wider than the oscillation allows; 8 points
+// where that suffices (the graded intervals), else 16; 16 on the first interval.
+void append_nodes(double x0, double x1, double first, double reach, double l, std::vector<double>& k,
+                  std::vector<double>& w) {
+  const GaussLegendre& gl16 = gauss_legendre();
+  static const GaussLegendre8 gl8;
+  double x = x0;
+  while (x < x1) {
+    const double graded = std::max(first, x);
+    double width = std::min(widest_span(16, x * l) / reach, graded);
+    if (x + width > x1 - 0.1 * width) width = x1 - x;
+    const bool eight = x > 0.0 && width * reach <= widest_span(8, x * l);
+    const double half = 0.5 * width, mid = x + half;
+    const int n = eight ? 8 : gauss_points;
+    for (int i = 0; i < n; ++i) {
+      const double xi = eight ? gl8.x[static_cast<std::size_t>(i)] : gl16.x[static_cast<std::size_t>(i)];
+      const double wi = eight ? gl8.w[static_cast<std::size_t>(i)] : gl16.w[static_cast<std::size_t>(i)];
+      k.push_back(mid + half * xi);
+      w.push_back(half * wi);
+    }
+    x += width;
+  }
+}
+
+}  // namespace
+
+FiniteDepthGrid::FiniteDepthGrid(double depth, double reach, double deepest) : depth_(depth) {
   if (!(depth > 0.0) || !std::isfinite(depth))
     throw Error(fmt::format("finite-depth Green function: the depth must be positive and finite (got {} m)", depth));
-  if (!(K > 0.0)) throw Error(fmt::format("finite-depth Green function: K = omega^2/g must be > 0 (got {})", K));
   if (!(deepest >= 0.0 && deepest <= depth))
     throw Error(fmt::format("finite-depth Green function: points down to {} m below the surface in water {} m deep",
                             deepest, depth));
-  const double h = depth;
-  const double l = 2.0 * h - deepest;  // decay length of the integrand (>= h)
-  const double k_decay = 27.0 / l;
+  decay_length_ = 2.0 * depth - deepest;  // >= h
+  reach_ = std::max(reach, 1e-6 * depth);
+  k_decay_ = 27.0 / decay_length_;
+  append_nodes(0.0, k_decay_, 0.5 * pi / depth, reach_, decay_length_, k_, w_);
+}
+
+FiniteDepthRemainder::FiniteDepthRemainder(double K, double depth, double reach, double deepest)
+    : FiniteDepthRemainder(K, FiniteDepthGrid(depth, reach, deepest)) {}
+
+FiniteDepthRemainder::FiniteDepthRemainder(double K, const FiniteDepthGrid& grid) : K_(K), h_(grid.depth()) {
+  if (!(K > 0.0)) throw Error(fmt::format("finite-depth Green function: K = omega^2/g must be > 0 (got {})", K));
+  const double h = h_;
+  const double l = grid.decay_length();
+  const double k_decay = grid.decay_wavenumber();
   const bool infinite = std::isinf(K);
   k0_ = infinite ? std::numeric_limits<double>::infinity() : propagating(K, h);
   const bool poles = !infinite && 0.5 * K <= k_decay;
   const double k_end = poles ? std::max(k_decay, 1.5 * k0_) : k_decay;
-  const double reach_ = std::max(reach, 1e-6 * h);
-  const double first = 0.5 * pi / h;
-  // Widest interval at k: 16-point Gauss-Legendre integrates e^{i theta} over a
-  // phase span Theta with an error ~ (Theta/2)^32 / 32!; where the integrand's
-  // envelope has decayed to e^{-k l}, that error may grow by e^{k l} for the same
-  // absolute error 1e-11: Theta / 2 = (1e-11 32! e^{k l})^{1/32}.
-  auto widest = [&](double k) { return 2.0 * std::exp((56.2 + k * l) / 32.0) / reach_; };
+  std::vector<double> ks(grid.wavenumbers().begin(), grid.wavenumbers().end());
+  std::vector<double> ws(grid.weights().begin(), grid.weights().end());
+  grid_nodes_ = ks.size();
+  if (k_end > k_decay) append_nodes(k_decay, k_end, 0.5 * pi / h, grid.reach(), l, ks, ws);
 
-  // The poles are not interval ends: subtracted, the integrand is analytic there,
-  // and a node never comes closer to a pole than round-off allows to matter (the
-  // error of a node at distance d is ~ eps w / d, w its weight).
-  const std::vector<double> marks{0.0, k_end};
-
-  const GaussLegendre& gl = gauss_legendre();
   const double two_h = 2.0 * h;
   double sum_K = 0.0, sum_0 = 0.0, sum_minus = 0.0, regulariser = 0.0;
-  nodes_.reserve(200);
-  for (std::size_t m = 0; m + 1 < marks.size(); ++m) {
-    const double a_end = marks[m], b_end = marks[m + 1];
-    double x = a_end;
-    while (x < b_end) {
-      const double width = std::min(widest(x), std::max(first, x));
-      double next = x + width;
-      if (next > b_end - 0.1 * width) next = b_end;
-      const double half = 0.5 * (next - x), mid = 0.5 * (next + x);
-      for (int i = 0; i < gauss_points; ++i) {
-        const double k = mid + half * gl.x[static_cast<std::size_t>(i)];
-        const double w = half * gl.w[static_cast<std::size_t>(i)];
-        const double e2 = std::exp(-two_h * k);
-        double p = 0.0, q = 0.0;
-        if (infinite) {
-          p = -1.0 / k;
-          q = 4.0 / (k * (1.0 + e2));
-        } else {
-          const double D = (k - K) - (k + K) * e2;
-          p = (k + K) / (k * (k - K));
-          q = -4.0 * (k + K) / (k * D);
-        }
-        nodes_.push_back({k, cd(w * p, 0.0), cd(w * q, 0.0)});
-        regulariser += w * std::exp(-k * l) / k;
-        if (poles) {
-          sum_K += w / (k - K);
-          sum_0 += w / (k - k0_);
-          sum_minus += w / (k + k0_);
-        }
-      }
-      x = next;
+  nodes_.reserve(ks.size() + 2);
+  for (std::size_t i = 0; i < ks.size(); ++i) {
+    const double k = ks[i], w = ws[i];
+    const double e2 = std::exp(-two_h * k);
+    double p = 0.0, q = 0.0;
+    if (infinite) {
+      p = -1.0 / k;
+      q = 4.0 / (k * (1.0 + e2));
+    } else {
+      const double D = (k - K) - (k + K) * e2;
+      p = (k + K) / (k * (k - K));
+      q = -4.0 * (k + K) / (k * D);
+    }
+    nodes_.push_back({k, cd(w * p, 0.0), cd(w * q, 0.0)});
+    regulariser += w * std::exp(-k * l) / k;
+    if (poles) {
+      sum_K += w / (k - K);
+      sum_0 += w / (k - k0_);
+      sum_minus += w / (k + k0_);
     }
   }
   constant_ = -regulariser - boost::math::expint(1, k_end * l) - std::log(l);
@@ -143,8 +195,8 @@ FiniteDepthRemainder::FiniteDepthRemainder(double K, double depth, double reach,
     // where e^{2 k0 h} does not amplify round-off (k0 h < 2; beyond, the pole is
     // farther than 2/h from the interval and the grading copes).
     double b0 = r0 * (std::log((k_end - k0_) / k0_) - sum_0);
-    if (k0_ * h < 2.0)
-      b0 += r0 * (K - k0_) / (K + k0_) * std::exp(2.0 * k0_ * h) * (std::log((k_end + k0_) / k0_) - sum_minus);
+    if (x0 < 2.0)
+      b0 += r0 * (K - k0_) / (K + k0_) * std::exp(2.0 * x0) * (std::log((k_end + k0_) / k0_) - sum_minus);
     nodes_.push_back({k0_, cd(0.0, 0.0), cd(b0, gamma0_)});
   } else if (!infinite) {
     gamma0_ = 8.0 * pi;  // k0 h > 27: the deep-water value to e^{-54}

@@ -92,9 +92,30 @@ struct FiniteDepthNode {
   std::complex<double> b{};  // weight of C_k(z) C_k(zeta), C_k(z) = e^{-kh} cosh k(z + h)
 };
 
-// dG of (3) for one frequency and depth, as nodes.
+// The frequency-independent wavenumber nodes of dG on [0, 27 / (2h - d)] for a
+// depth, the largest |y - eta| (reach) and the deepest point d: a section's
+// panel factors at these nodes are made once per depth.
+class FiniteDepthGrid {
+ public:
+  FiniteDepthGrid(double depth, double reach, double deepest);
+  double depth() const noexcept { return depth_; }
+  double reach() const noexcept { return reach_; }
+  double decay_length() const noexcept { return decay_length_; }        // l = 2h - d
+  double decay_wavenumber() const noexcept { return k_decay_; }         // 27 / l
+  const std::vector<double>& wavenumbers() const noexcept { return k_; }
+  const std::vector<double>& weights() const noexcept { return w_; }
+
+ private:
+  double depth_ = 0.0, reach_ = 0.0, decay_length_ = 0.0, k_decay_ = 0.0;
+  std::vector<double> k_, w_;
+};
+
+// dG of (3) for one frequency and depth, as nodes: first those of the grid (the
+// same wavenumbers, in order), then any on [27 / l, 1.5 k0] (high frequencies,
+// where the poles lie beyond the grid), then the two pole nodes at K and k0.
 class FiniteDepthRemainder {
  public:
+  FiniteDepthRemainder(double K, const FiniteDepthGrid& grid);
   // K = omega^2/g > 0, or +inf for the high-frequency limit; depth h > 0; reach:
   // the largest |y - eta| the nodes are used at; deepest: the largest depth -z of
   // any field or source point (0 <= deepest <= h). Throws Error otherwise.
@@ -105,6 +126,8 @@ class FiniteDepthRemainder {
   // k0 (k0 tanh k0 h = K); +inf for K = inf.
   double propagating_wavenumber() const noexcept { return k0_; }
   const std::vector<FiniteDepthNode>& nodes() const noexcept { return nodes_; }
+  // How many of nodes() are the grid's (with real weights).
+  std::size_t grid_nodes() const noexcept { return grid_nodes_; }
   // c: the constant part of dG (from the regulariser).
   double constant() const noexcept { return constant_; }
   // gamma_0 of (2): G -> i gamma_0 C0(z) C0(zeta) e^{-i k0 |y - eta|} far from the
@@ -116,6 +139,7 @@ class FiniteDepthRemainder {
 
  private:
   double K_ = 0.0, h_ = 0.0, k0_ = 0.0, constant_ = 0.0, gamma0_ = 0.0;
+  std::size_t grid_nodes_ = 0;
   std::vector<FiniteDepthNode> nodes_;
 };
 
