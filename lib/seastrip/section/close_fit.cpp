@@ -5,11 +5,16 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/section/exponential_integral.hpp"
+#include "seastrip/section/finite_depth_green.hpp"
 #include "seastrip/section/green_function.hpp"
+#include "seastrip/wave/dispersion.hpp"
 
 namespace seastrip {
 namespace {
@@ -461,7 +466,286 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
       }
     }
   }
+  double y_min = 0.0, y_max = 0.0, z_min = 0.0;
+  for (const Point2& e : ends_) {
+    y_min = std::min(y_min, e.x());
+    y_max = std::max(y_max, e.x());
+    z_min = std::min(z_min, e.y());
+  }
+  deepest_ = -z_min;
+  reach_ = mirrored_ ? 2.0 * std::max(std::abs(y_min), std::abs(y_max)) : y_max - y_min;
 }
+
+
+// ---- Finite depth (finite_depth_green.hpp) ----
+//
+// G = G_inf(K) + ln r_b + dG. The solver keeps G_inf's panel integrals as in deep
+// water, adds the bottom image's Rankine panel integrals (per depth) and dG as
+// matrix products of its node factors: with dG = c + sum_m [a_m E E + b_m C C]
+// cos k_m (y - eta), the mirrored problems take cos k(y - eta) +- cos k(y + eta) =
+// 2 cos ky cos k eta resp. 2 sin ky sin k eta (two columns per node, E and C), the
+// full one cos ky cos k eta + sin ky sin k eta (four columns). The panel integral
+// of e^{k (+-zeta + i eta)} along a straight panel is exact from its end values.
+
+namespace {
+
+// Columns per node and problem ([0] symmetric, [1] antisymmetric; full: [0]).
+struct DepthFactors {
+  int per_node = 2;
+  std::array<Eigen::MatrixXd, 2> dn;     // body rows x columns: d/dn at the body midpoints
+  std::array<Eigen::MatrixXd, 2> value;  // all rows (body, lid) x columns
+  std::array<Eigen::MatrixXd, 2> panel;  // columns x all panels
+};
+
+// int_0^L e^{alpha(s)} ds from the end values e_a, e_b and d = alpha_b - alpha_a.
+cd panel_exponential(cd e_a, cd e_b, cd d, double L) {
+  if (std::abs(d) < 1e-2) return L * e_a * (1.0 + d * (0.5 + d * (1.0 / 6.0 + d * (1.0 / 24.0 + d / 120.0))));
+  return L * (e_b - e_a) / d;
+}
+
+}  // namespace
+
+struct CloseFitDepthTerms {
+  CloseFitDepthTerms(double h, double reach, double deepest) : depth(h), grid(h, reach, deepest) {}
+  double depth;
+  FiniteDepthGrid grid;
+  // Rankine part with the bottom image ln r_b added: body rows x all panels.
+  std::array<Eigen::MatrixXd, 2> normal, potential;
+  // ln r_b at the lid midpoints: lid rows x all panels.
+  std::array<Eigen::MatrixXd, 2> lid_potential;
+  DepthFactors grid_factors;
+};
+
+namespace {
+
+DepthFactors depth_factors(const CloseFitSection& sec, const std::vector<Point2>& ends,
+                           const std::vector<std::array<int, 2>>& panel_end, const std::vector<Point2>& mid,
+                           const std::vector<Point2>& normal, const std::vector<Point2>& tangent,
+                           const std::vector<double>& length, std::span<const double> ks, double h) {
+  const Index N = sec.body_panels(), P = N + sec.lid_panels();
+  const bool mirrored = sec.mirrored();
+  const int per = mirrored ? 2 : 4;
+  const Index R = per * static_cast<Index>(ks.size());
+  DepthFactors f;
+  f.per_node = per;
+  for (int c = 0; c < (mirrored ? 2 : 1); ++c) {
+    f.dn[static_cast<std::size_t>(c)].resize(N, R);
+    f.value[static_cast<std::size_t>(c)].resize(P, R);
+    f.panel[static_cast<std::size_t>(c)].resize(R, P);
+  }
+  const std::size_t n_ends = ends.size();
+  std::vector<cd> up(n_ends), down(n_ends);  // e^{k (zeta + i eta)}, e^{k (-zeta + i eta)}
+  for (std::size_t m = 0; m < ks.size(); ++m) {
+    const double k = ks[m];
+    const double e2 = std::exp(-2.0 * k * h);
+    const Index base = per * static_cast<Index>(m);
+    for (std::size_t e = 0; e < n_ends; ++e) {
+      const double ez = std::exp(k * ends[e].y());
+      const double ce = std::cos(k * ends[e].x()), se = std::sin(k * ends[e].x());
+      up[e] = {ez * ce, ez * se};
+      down[e] = {ce / ez, se / ez};
+    }
+    for (Index j = 0; j < P; ++j) {
+      const auto& pe = panel_end[static_cast<std::size_t>(j)];
+      const auto a = static_cast<std::size_t>(pe[0]), b = static_cast<std::size_t>(pe[1]);
+      const Point2& t = tangent[static_cast<std::size_t>(j)];
+      const double L = length[static_cast<std::size_t>(j)];
+      const cd IE = panel_exponential(up[a], up[b], k * L * cd(t.y(), t.x()), L);
+      const cd ID = panel_exponential(down[a], down[b], k * L * cd(-t.y(), t.x()), L);
+      const cd IC = 0.5 * (IE + e2 * ID);
+      if (mirrored) {
+        f.panel[0](base, j) = IE.real();
+        f.panel[0](base + 1, j) = IC.real();
+        f.panel[1](base, j) = IE.imag();
+        f.panel[1](base + 1, j) = IC.imag();
+      } else {
+        f.panel[0](base, j) = IE.real();
+        f.panel[0](base + 1, j) = IE.imag();
+        f.panel[0](base + 2, j) = IC.real();
+        f.panel[0](base + 3, j) = IC.imag();
+      }
+    }
+    for (Index r = 0; r < P; ++r) {
+      const Point2& p = mid[static_cast<std::size_t>(r)];
+      const double E = std::exp(k * p.y());
+      const double Ed = e2 / E;
+      const double C = 0.5 * (E + Ed), S = 0.5 * (E - Ed);
+      const double cy = std::cos(k * p.x()), sy = std::sin(k * p.x());
+      const bool body = r < N;
+      const double ny = body ? normal[static_cast<std::size_t>(r)].x() : 0.0;
+      const double nz = body ? normal[static_cast<std::size_t>(r)].y() : 0.0;
+      if (mirrored) {
+        f.value[0](r, base) = 2.0 * E * cy;
+        f.value[0](r, base + 1) = 2.0 * C * cy;
+        f.value[1](r, base) = 2.0 * E * sy;
+        f.value[1](r, base + 1) = 2.0 * C * sy;
+        if (body) {
+          f.dn[0](r, base) = 2.0 * k * E * (nz * cy - ny * sy);
+          f.dn[0](r, base + 1) = 2.0 * k * (nz * S * cy - ny * C * sy);
+          f.dn[1](r, base) = 2.0 * k * E * (nz * sy + ny * cy);
+          f.dn[1](r, base + 1) = 2.0 * k * (nz * S * sy + ny * C * cy);
+        }
+      } else {
+        f.value[0](r, base) = E * cy;
+        f.value[0](r, base + 1) = E * sy;
+        f.value[0](r, base + 2) = C * cy;
+        f.value[0](r, base + 3) = C * sy;
+        if (body) {
+          f.dn[0](r, base) = k * E * (nz * cy - ny * sy);
+          f.dn[0](r, base + 1) = k * E * (nz * sy + ny * cy);
+          f.dn[0](r, base + 2) = k * (nz * S * cy - ny * C * sy);
+          f.dn[0](r, base + 3) = k * (nz * S * sy + ny * C * cy);
+        }
+      }
+    }
+  }
+  return f;
+}
+
+// Column weights of the nodes [first, last) of a remainder: (a, b) per node
+// mirrored, (a, a, b, b) in full.
+Eigen::VectorXcd column_weights(const FiniteDepthRemainder& r, std::size_t first, std::size_t last, int per) {
+  Eigen::VectorXcd w(per * static_cast<Index>(last - first));
+  for (std::size_t m = first; m < last; ++m) {
+    const FiniteDepthNode& n = r.nodes()[m];
+    const Index base = per * static_cast<Index>(m - first);
+    if (per == 2) {
+      w(base) = n.a;
+      w(base + 1) = n.b;
+    } else {
+      w(base) = w(base + 1) = n.a;
+      w(base + 2) = w(base + 3) = n.b;
+    }
+  }
+  return w;
+}
+
+}  // namespace
+
+std::shared_ptr<const CloseFitDepthTerms> CloseFitSection::depth_terms(double depth) const {
+  {
+    const std::lock_guard<std::mutex> lock(depth_mutex_);
+    if (depth_terms_ && depth_terms_->depth == depth) return depth_terms_;
+  }
+  auto t = std::make_shared<CloseFitDepthTerms>(depth, reach_, deepest_);
+  const Index N = n_body_, P = n_body_ + n_lid_;
+  const int classes = mirrored_ ? 2 : 1;
+  for (int c = 0; c < classes; ++c) {
+    t->normal[static_cast<std::size_t>(c)] = rankine_normal_[static_cast<std::size_t>(c)];
+    t->potential[static_cast<std::size_t>(c)] = rankine_potential_[static_cast<std::size_t>(c)];
+    t->lid_potential[static_cast<std::size_t>(c)] = Eigen::MatrixXd::Zero(P - N, P);
+  }
+  // ln r_b = ln |p_b - q| with p_b = (y, -2h - z) the field point's image in the
+  // bottom (an isometry), so the panel integral is Hess & Smith's at p_b, with
+  // d/dz reversed; the mirror source at the mirrored field point, d/dy reversed.
+  for (Index i = 0; i < P; ++i) {
+    const Point2& p = mid_[static_cast<std::size_t>(i)];
+    const Point2 pb(p.x(), -2.0 * depth - p.y()), pm(-p.x(), -2.0 * depth - p.y());
+    const bool body = i < N;
+    const Point2& n = normal_[static_cast<std::size_t>(i)];
+    for (Index j = 0; j < P; ++j) {
+      const auto& pe = panel_end_[static_cast<std::size_t>(j)];
+      const Point2& a = ends_[static_cast<std::size_t>(pe[0])];
+      const Point2& b = ends_[static_cast<std::size_t>(pe[1])];
+      const LogPanel g = log_panel_integral(pb, a, b, std::log((pb - a).norm()), std::log((pb - b).norm()), false);
+      const double dn = n.x() * g.d_dy - n.y() * g.d_dz;
+      double value = g.value, value_a = g.value, dn_s = dn, dn_a = dn;
+      if (mirrored_) {
+        const LogPanel gm = log_panel_integral(pm, a, b, std::log((pm - a).norm()), std::log((pm - b).norm()), false);
+        const double dnm = -n.x() * gm.d_dy - n.y() * gm.d_dz;
+        value = g.value + gm.value;
+        value_a = g.value - gm.value;
+        dn_s = dn + dnm;
+        dn_a = dn - dnm;
+      }
+      if (body) {
+        t->normal[0](i, j) += dn_s;
+        t->potential[0](i, j) += value;
+        if (mirrored_) {
+          t->normal[1](i, j) += dn_a;
+          t->potential[1](i, j) += value_a;
+        }
+      } else {
+        t->lid_potential[0](i - N, j) = value;
+        if (mirrored_) t->lid_potential[1](i - N, j) = value_a;
+      }
+    }
+  }
+  t->grid_factors = depth_factors(*this, ends_, panel_end_, mid_, normal_, tangent_, length_, t->grid.wavenumbers(),
+                                  depth);
+  const std::lock_guard<std::mutex> lock(depth_mutex_);
+  depth_terms_ = t;
+  return t;
+}
+
+namespace {
+
+// Throws for a depth the finite-depth solver cannot take.
+void check_depth(const CloseFitSection& sec, double depth) {
+  if (!(depth > 0.0) || std::isnan(depth))
+    throw Error(fmt::format("close-fit: the water depth must be positive (got {} m)", depth));
+  if (!(depth > sec.deepest()))
+    throw Error(fmt::format("close-fit: the water depth {} m is not greater than the section's draft {} m "
+                            "(its deepest point below the waterline)",
+                            depth, sec.deepest()));
+}
+
+// dG for one problem (c: 0 symmetric or full, 1 antisymmetric): adds its normal
+// derivatives to the body rows of A and -i K w (ln r_b + dG) to the lid rows, and
+// keeps the factors that give dG's part of the body potentials for any strengths
+// (rows (panel sigma) + constant: matrix-vector products instead of a third
+// matrix product).
+struct RemainderPotential {
+  Eigen::MatrixXd grid_rows, grid_panel;     // body rows x grid columns (weighted), grid columns x panels
+  Eigen::MatrixXcd extra_rows, extra_panel;  // the same for the extension and pole nodes
+  Eigen::RowVectorXd constant;               // c times the panel lengths (and images)
+  Eigen::VectorXcd operator()(const Eigen::Ref<const Eigen::VectorXcd>& sigma) const {
+    Eigen::VectorXcd out = grid_rows.cast<cd>() * (grid_panel.cast<cd>() * sigma);
+    if (extra_rows.cols() > 0) out += extra_rows * (extra_panel * sigma);
+    out.array() += (constant.cast<cd>() * sigma)(0);
+    return out;
+  }
+};
+
+RemainderPotential add_remainder(const CloseFitSection& sec, const CloseFitDepthTerms& depth,
+                                 const FiniteDepthRemainder& rem, const DepthFactors& extra, int c, double K,
+                                 const std::vector<double>& lid_weight, const std::vector<double>& length,
+                                 Eigen::MatrixXcd& A) {
+  const Index N = sec.body_panels(), P = N + sec.lid_panels(), nl = P - N;
+  const auto cc = static_cast<std::size_t>(c);
+  const DepthFactors& F = depth.grid_factors;
+  const int per = F.per_node;
+  const std::size_t G = rem.grid_nodes(), all = rem.nodes().size();
+  const Eigen::VectorXd wg = column_weights(rem, 0, G, per).real();
+  const Eigen::VectorXcd wx = column_weights(rem, G, all, per);
+  RemainderPotential out;
+  const Eigen::MatrixXd dn_rows = F.dn[cc] * wg.asDiagonal();
+  A.topRows(N).real() += dn_rows * F.panel[cc];
+  out.grid_rows = F.value[cc].topRows(N) * wg.asDiagonal();
+  out.grid_panel = F.panel[cc];
+  const bool has_extra = all > G;
+  if (has_extra) {
+    const Eigen::MatrixXcd panel = extra.panel[cc].cast<cd>();
+    A.topRows(N) += (extra.dn[cc].cast<cd>() * wx.asDiagonal()) * panel;
+    out.extra_rows = extra.value[cc].topRows(N).cast<cd>() * wx.asDiagonal();
+    out.extra_panel = panel;
+  }
+  // The constant c of dG: with the image source, 2c per unit length (symmetric),
+  // 0 (antisymmetric), c (full).
+  const double image_factor = sec.mirrored() ? (c == 0 ? 2.0 : 0.0) : 1.0;
+  out.constant.resize(P);
+  for (Index j = 0; j < P; ++j) out.constant(j) = image_factor * rem.constant() * length[static_cast<std::size_t>(j)];
+  if (nl > 0) {
+    Eigen::MatrixXcd lid = ((F.value[cc].bottomRows(nl) * wg.asDiagonal()) * F.panel[cc]).cast<cd>();
+    if (has_extra) lid += (extra.value[cc].bottomRows(nl).cast<cd>() * wx.asDiagonal()) * extra.panel[cc].cast<cd>();
+    lid += depth.lid_potential[cc].cast<cd>();
+    lid.rowwise() += out.constant.cast<cd>();
+    for (Index i = 0; i < nl; ++i) A.row(N + i) += cd(0.0, -K * lid_weight[static_cast<std::size_t>(i)]) * lid.row(i);
+  }
+  return out;
+}
+
+}  // namespace
 
 CloseFit::CloseFit(CloseFitOptions options) : options_(options) {}
 
@@ -538,22 +822,43 @@ SectionCoefficients coefficients_from(double omega, const Eigen::Matrix3d& a, co
 SectionCoefficients CloseFit::infinite_frequency(const CloseFitSection& sec, const Environment& env) const {
   // K -> inf: G = ln r - ln r' (phi = 0 on the free surface), real; no lid needed
   // (the interior problem with phi = 0 on the waterplane has no eigenvalues).
+  // Finite depth: K -> inf in G = G_inf + ln r_b + dG, i.e. ln r - ln r' + ln r_b
+  // + dG(K = inf) (finite_depth_green.hpp), phi = 0 on z = 0 and d phi/dz = 0 on
+  // the bottom.
   const Index N = sec.n_body_;
+  const int classes = sec.mirrored_ ? 2 : 1;
+  std::array<Eigen::MatrixXd, 2> A, pot;
+  for (int c = 0; c < classes; ++c) {
+    A[static_cast<std::size_t>(c)] = sec.rankine_normal_[static_cast<std::size_t>(c)].leftCols(N);
+    pot[static_cast<std::size_t>(c)] = sec.rankine_potential_[static_cast<std::size_t>(c)].leftCols(N);
+  }
+  if (!env.deep_water()) {
+    check_depth(sec, env.depth);
+    const auto depth = sec.depth_terms(env.depth);
+    const FiniteDepthRemainder rem(std::numeric_limits<double>::infinity(), depth->grid);
+    const DepthFactors& F = depth->grid_factors;
+    const Eigen::VectorXd w = column_weights(rem, 0, rem.grid_nodes(), F.per_node).real();
+    for (int c = 0; c < classes; ++c) {
+      const auto cc = static_cast<std::size_t>(c);
+      const Eigen::MatrixXd panel = F.panel[cc].leftCols(N);
+      A[cc] = depth->normal[cc].leftCols(N) + (F.dn[cc] * w.asDiagonal()) * panel;
+      pot[cc] = depth->potential[cc].leftCols(N) + (F.value[cc].topRows(N) * w.asDiagonal()) * panel;
+      const double image_factor = sec.mirrored_ ? (c == 0 ? 2.0 : 0.0) : 1.0;
+      for (Index j = 0; j < N; ++j) pot[cc].col(j).array() += image_factor * rem.constant() * sec.length_[static_cast<std::size_t>(j)];
+    }
+  }
   Eigen::MatrixX3d phi(N, 3);
   if (sec.mirrored_) {
-    const Eigen::MatrixXd A_s = sec.rankine_normal_[0].leftCols(N);
-    const Eigen::MatrixXd A_a = sec.rankine_normal_[1].leftCols(N);
-    const Eigen::VectorXd sigma3 = Eigen::PartialPivLU<Eigen::MatrixXd>(A_s).solve(sec.mode_normal_.col(1));
+    const Eigen::VectorXd sigma3 = Eigen::PartialPivLU<Eigen::MatrixXd>(A[0]).solve(sec.mode_normal_.col(1));
     Eigen::MatrixXd rhs(N, 2);
     rhs << sec.mode_normal_.col(0), sec.mode_normal_.col(2);
-    const Eigen::MatrixXd sigma24 = Eigen::PartialPivLU<Eigen::MatrixXd>(A_a).solve(rhs);
-    phi.col(1) = sec.rankine_potential_[0].leftCols(N) * sigma3;
-    const Eigen::MatrixXd phi24 = sec.rankine_potential_[1].leftCols(N) * sigma24;
+    const Eigen::MatrixXd sigma24 = Eigen::PartialPivLU<Eigen::MatrixXd>(A[1]).solve(rhs);
+    phi.col(1) = pot[0] * sigma3;
+    const Eigen::MatrixXd phi24 = pot[1] * sigma24;
     phi.col(0) = phi24.col(0);
     phi.col(2) = phi24.col(1);
   } else {
-    const Eigen::MatrixXd A = sec.rankine_normal_[0].leftCols(N);
-    phi = sec.rankine_potential_[0].leftCols(N) * Eigen::PartialPivLU<Eigen::MatrixXd>(A).solve(sec.mode_normal_);
+    phi = pot[0] * Eigen::PartialPivLU<Eigen::MatrixXd>(A[0]).solve(sec.mode_normal_);
   }
   Eigen::Matrix3d a, b;
   const double inf = std::numeric_limits<double>::infinity();
@@ -566,8 +871,13 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
   if (!(omega > 0.0) || !std::isfinite(omega)) {
     throw Error("close-fit: the frequency must be positive and finite (got " + std::to_string(omega) + " rad/s)");
   }
-  if (!env.deep_water()) throw Error("close-fit: finite water depth is not yet supported (deep-water Green function)");
   const CloseFitSection& sec = *panels;
+  const bool finite = !env.deep_water();
+  std::shared_ptr<const CloseFitDepthTerms> depth;
+  if (finite) {
+    check_depth(sec, env.depth);
+    depth = sec.depth_terms(env.depth);
+  }
   const double K = omega * omega / env.g;
   const double log_K = std::log(K);
   const double inv_K = 1.0 / K;
@@ -582,13 +892,16 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
   // matrix of the full contour. Started from the frequency-independent Rankine
   // part; the wave part is added.
   Eigen::MatrixXcd A_s(P, P), A_a(mirrored ? P : 0, mirrored ? P : 0);
-  A_s.topRows(N) = sec.rankine_normal_[0].cast<cd>();
+  // (In finite depth with the bottom image's Rankine part added.)
+  const std::array<Eigen::MatrixXd, 2>& rankine_normal = finite ? depth->normal : sec.rankine_normal_;
+  const std::array<Eigen::MatrixXd, 2>& rankine_potential = finite ? depth->potential : sec.rankine_potential_;
+  A_s.topRows(N) = rankine_normal[0].cast<cd>();
   A_s.bottomRows(P - N).setZero();
-  Eigen::MatrixXcd pot_s = sec.rankine_potential_[0].cast<cd>(), pot_a;
+  Eigen::MatrixXcd pot_s = rankine_potential[0].cast<cd>(), pot_a;
   if (mirrored) {
-    A_a.topRows(N) = sec.rankine_normal_[1].cast<cd>();
+    A_a.topRows(N) = rankine_normal[1].cast<cd>();
     A_a.bottomRows(P - N).setZero();
-    pot_a = sec.rankine_potential_[1].cast<cd>();
+    pot_a = rankine_potential[1].cast<cd>();
   }
   const std::size_t n_ends = sec.ends_.size();
   std::array<std::vector<WaveEndpoint>, 2> ends{std::vector<WaveEndpoint>(n_ends), std::vector<WaveEndpoint>(n_ends)};
@@ -661,6 +974,22 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
     }
   }
 
+  // Finite depth: the remainder dG (finite_depth_green.hpp) and the bottom image at
+  // the lid rows.
+  std::array<RemainderPotential, 2> remainder_potential;
+  std::optional<FiniteDepthRemainder> remainder;
+  if (finite) {
+    remainder.emplace(K, depth->grid);
+    std::vector<double> extra_k;
+    for (std::size_t m = remainder->grid_nodes(); m < remainder->nodes().size(); ++m)
+      extra_k.push_back(remainder->nodes()[m].k);
+    const DepthFactors extra = depth_factors(sec, sec.ends_, sec.panel_end_, sec.mid_, sec.normal_, sec.tangent_,
+                                             sec.length_, extra_k, env.depth);
+    remainder_potential[0] = add_remainder(sec, *depth, *remainder, extra, 0, K, sec.lid_weight_, sec.length_, A_s);
+    if (mirrored)
+      remainder_potential[1] = add_remainder(sec, *depth, *remainder, extra, 1, K, sec.lid_weight_, sec.length_, A_a);
+  }
+
   // Source strengths per mode (columns sway, heave, roll).
   Eigen::MatrixXcd sigma = Eigen::MatrixXcd::Zero(P, 3);
   auto sol = std::unique_ptr<CloseFitSolution>(new CloseFitSolution());
@@ -679,28 +1008,48 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
     sol->potential_.col(0) = pot_a * sigma.col(0);
     sol->potential_.col(1) = pot_s * sigma.col(1);
     sol->potential_.col(2) = pot_a * sigma.col(2);
+    if (finite) {
+      sol->potential_.col(0) += remainder_potential[1](sigma.col(0));
+      sol->potential_.col(1) += remainder_potential[0](sigma.col(1));
+      sol->potential_.col(2) += remainder_potential[1](sigma.col(2));
+    }
   } else {
     sigma.topRows(N) = sec.mode_normal_.cast<cd>();
     solve_in_place(A_s, sigma);
     sol->potential_ = pot_s * sigma;
+    if (finite) {
+      for (Index k = 0; k < 3; ++k) sol->potential_.col(k) += remainder_potential[0](sigma.col(k));
+    }
   }
   sol->section_ = std::move(panels);
   sol->rho_ = env.rho;
   sol->g_ = env.g;
+  sol->depth_ = env.depth;
   pressure_coefficients(sec, sol->potential_, env.rho, omega, sol->added_mass_, sol->damping_);
   sol->coefficients_ = coefficients_from(omega, sol->added_mass_, sol->damping_);
 
   // Far field: G -> 2 pi i e^{K(z + zeta)} e^{-/+ iK(y - eta)} for y -> +/- inf, so
   // A = 2 pi i int sigma e^{K(zeta + i eta)} ds and A' = 2 pi i int sigma
-  // e^{K(zeta - i eta)} ds over all sources, mirrors included.
+  // e^{K(zeta - i eta)} ds over all sources, mirrors included. Finite depth:
+  // G -> i gamma_0 C0(z) C0(zeta) e^{-/+ i k0 (y - eta)} (finite_depth_green.hpp),
+  // C0(z) = f(z) (1 + e^{-2 k0 h}) / 2 with f = cosh k0(z + h) / cosh k0 h, so
+  // A = i gamma_0 (1 + e^{-2 k0 h}) / 2 int sigma C0(zeta) e^{+/- i k0 eta} ds, with
+  // C0 = (e^{k0 zeta} + e^{-2 k0 h} e^{-k0 zeta}) / 2.
+  const double k_far = finite ? remainder->propagating_wavenumber() : K;
+  const double e2_far = finite ? std::exp(-2.0 * k_far * env.depth) : 0.0;
+  const cd far_factor = finite ? cd(0.0, remainder->far_field_coefficient() * (1.0 + e2_far) / 4.0) : cd(0.0, 2.0 * pi);
   std::array<cd, 3> amp{}, amp_starboard{};
   for (Index j = 0; j < P; ++j) {
     const auto& pe = sec.panel_end_[static_cast<std::size_t>(j)];
     const Point2& a = sec.ends_[static_cast<std::size_t>(pe[0])];
     const Point2& b = sec.ends_[static_cast<std::size_t>(pe[1])];
     const double Lj = sec.length_[static_cast<std::size_t>(j)];
-    const cd plus = segment_exponential_integral(K * cd(a.y(), a.x()), K * cd(b.y(), b.x()), Lj);
-    const cd minus = segment_exponential_integral(K * cd(a.y(), -a.x()), K * cd(b.y(), -b.x()), Lj);
+    cd plus = segment_exponential_integral(k_far * cd(a.y(), a.x()), k_far * cd(b.y(), b.x()), Lj);
+    cd minus = segment_exponential_integral(k_far * cd(a.y(), -a.x()), k_far * cd(b.y(), -b.x()), Lj);
+    if (finite) {
+      plus += e2_far * segment_exponential_integral(k_far * cd(-a.y(), a.x()), k_far * cd(-b.y(), b.x()), Lj);
+      minus += e2_far * segment_exponential_integral(k_far * cd(-a.y(), -a.x()), k_far * cd(-b.y(), -b.x()), Lj);
+    }
     if (mirrored) {
       // The mirror source (at -eta) has strength -sigma (sway, roll) resp. sigma
       // (heave); towards -inf the amplitudes are -A resp. A (set below).
@@ -717,8 +1066,8 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
   }
   if (mirrored) amp_starboard = {-amp[0], amp[1], -amp[2]};
   for (std::size_t k = 0; k < 3; ++k) {
-    amp[k] *= cd(0.0, 2.0 * pi);
-    amp_starboard[k] *= cd(0.0, 2.0 * pi);
+    amp[k] *= far_factor;
+    amp_starboard[k] *= far_factor;
   }
   sol->far_field_ = amp;
   sol->far_field_starboard_ = amp_starboard;
@@ -747,15 +1096,26 @@ SectionWaveForce CloseFitSolution::wave_force_at_speed(double heading_rad, doubl
   // Haskind form from the far field). With forward speed the radiation potentials
   // are those of the encounter frequency omega_e (this solution) and the incident
   // wave has omega_0: the diffraction pressure oscillates at omega_e, so rho g k =
-  // rho omega^2 above becomes rho omega_e omega_0 (STF 1970 sec. 3).
+  // rho omega^2 above becomes rho g k omega_e / omega_0 (STF 1970 sec. 3).
+  // Finite depth h: the incident potential's vertical factor e^{kz} becomes
+  // cosh k(z + h) / cosh kh (pressure, n_y) and sinh k(z + h) / cosh kh (its
+  // z-derivative / k, n_z), k from omega_0^2 = g k tanh kh, and rho g k = rho
+  // omega_0^2 / tanh kh; both factors as (e^{kz} +- e^{-2kh} e^{-kz}) / (1 + e^{-2kh}).
   const CloseFitSection& sec = *section_;
   const double omega_e = coefficients_.omega;
   const double omega_0 = wave_frequency;
-  const double k = omega_0 * omega_0 / g_;
+  const bool finite = std::isfinite(depth_);
+  Environment env;
+  env.rho = rho_;
+  env.g = g_;
+  env.depth = depth_;
+  const double k = finite ? wavenumber(omega_0, env) : omega_0 * omega_0 / g_;
+  const double e2 = finite ? std::exp(-2.0 * k * depth_) : 0.0;
+  const double normalise = 1.0 / (1.0 + e2);
   const double ky = k * std::sin(heading_rad);
   const double rho_g = rho_ * g_;
   const double sin_beta = std::sin(heading_rad);
-  const double diffraction_factor = rho_ * omega_e * omega_0;  // rho omega^2 = rho g k without speed
+  const double diffraction_factor = rho_g * k * omega_e / omega_0;  // rho omega^2 = rho g k without speed, deep
   SectionWaveForce force;
   const Index N = sec.body_panels();
   const int images = sec.mirrored() ? 2 : 1;
@@ -767,14 +1127,21 @@ SectionWaveForce CloseFitSolution::wave_force_at_speed(double heading_rad, doubl
       const double s = m == 0 ? 1.0 : -1.0;  // y -> s y on the starboard mirror
       const Point2& a = sec.ends_[static_cast<std::size_t>(pe[0])];
       const Point2& b = sec.ends_[static_cast<std::size_t>(pe[1])];
-      const cd E = segment_exponential_integral(cd(k * a.y(), -ky * s * a.x()), cd(k * b.y(), -ky * s * b.x()),
-                                                sec.length_[static_cast<std::size_t>(i)]);
+      const double L = sec.length_[static_cast<std::size_t>(i)];
+      const cd E = segment_exponential_integral(cd(k * a.y(), -ky * s * a.x()), cd(k * b.y(), -ky * s * b.x()), L);
+      cd pressure = E, vertical = E;  // int cosh k(z+h)/cosh kh e^{-i k_y y}, the same with sinh
+      if (finite) {
+        const cd Ed =
+            e2 * segment_exponential_integral(cd(-k * a.y(), -ky * s * a.x()), cd(-k * b.y(), -ky * s * b.x()), L);
+        pressure = (E + Ed) * normalise;
+        vertical = (E - Ed) * normalise;
+      }
       const double ny = s * n.x(), nz = n.y();
       const double n4 = s * mid.x() * nz - mid.y() * ny;
-      force.froude_krylov[0] += -rho_g * ny * E;
-      force.froude_krylov[1] += -rho_g * nz * E;
-      force.froude_krylov[2] += -rho_g * n4 * E;
-      const cd w = diffraction_factor * cd(nz, -sin_beta * ny) * E;
+      force.froude_krylov[0] += -rho_g * ny * pressure;
+      force.froude_krylov[1] += -rho_g * nz * pressure;
+      force.froude_krylov[2] += -rho_g * n4 * pressure;
+      const cd w = diffraction_factor * (nz * vertical - cd(0.0, sin_beta * ny) * pressure);
       force.diffraction[0] += s * potential_(i, 0) * w;
       force.diffraction[1] += potential_(i, 1) * w;
       force.diffraction[2] += s * potential_(i, 2) * w;

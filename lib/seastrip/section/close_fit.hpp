@@ -48,8 +48,10 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <complex>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <vector>
 
@@ -72,6 +74,8 @@ struct CloseFitOptions {
 // an asymmetric contour), so every piece is panelled about as finely as a
 // symmetric hull's half; lids: lid_panels on a half chord, twice that on a full one.
 
+struct CloseFitDepthTerms;  // close_fit.cpp: the per-depth parts of finite depth
+
 // The panelled section and its frequency-independent influence parts.
 class CloseFitSection {
  public:
@@ -91,6 +95,9 @@ class CloseFitSection {
   // n4 = y n_z - z n_y (roll about the waterline point) of the body panels.
   const Eigen::MatrixX3d& mode_normals() const noexcept { return mode_normal_; }
   const std::vector<Point2>& normals() const noexcept { return normal_; }
+  // The depth of the deepest panel end below the waterline [m]: the draft the
+  // water depth must exceed.
+  double deepest() const noexcept { return deepest_; }
 
  private:
   friend class CloseFit;
@@ -114,6 +121,14 @@ class CloseFitSection {
   // term's ln(-K w) = ln K + ln(-w) without a complex logarithm per frequency.
   std::vector<std::complex<double>> log_minus_w_;
   std::vector<double> lid_weight_;  // w(y) = 1 - ((y - y_c) / b_c)^2 at the lid midpoints
+  double deepest_ = 0.0;  // -min z over the panel ends
+  double reach_ = 0.0;    // the largest |y - eta| between a field point and a source (mirrors included)
+  // Finite depth (close_fit.cpp): the bottom-image Rankine part and the panel
+  // factors of the remainder's wavenumber grid, made at the first solve in a
+  // depth and kept for the next (one depth at a time; a run has one depth).
+  std::shared_ptr<const CloseFitDepthTerms> depth_terms(double depth) const;
+  mutable std::mutex depth_mutex_;
+  mutable std::shared_ptr<const CloseFitDepthTerms> depth_terms_;
 };
 
 class CloseFitSolution final : public SectionSolution {
@@ -121,7 +136,8 @@ class CloseFitSolution final : public SectionSolution {
   const SectionCoefficients& coefficients() const override { return coefficients_; }
   SectionWaveForce wave_force(double heading_rad) const override;
   // Forward speed (STF 1970): radiation potentials of this solution's (encounter)
-  // frequency, incident wave of its own frequency omega_0, k_0 = omega_0^2 / g.
+  // frequency, incident wave of its own frequency omega_0 and wavenumber
+  // (omega_0^2 = g k tanh kh in finite depth).
   SectionWaveForce wave_force_at_speed(double heading_rad, double wave_frequency) const override;
   // A section that is not mirror-symmetric says so: its heave couples with sway
   // and roll (a23, a34, b23, b34 in the coefficients), which a consumer reading
@@ -137,11 +153,13 @@ class CloseFitSolution final : public SectionSolution {
   const Eigen::Matrix3d& added_mass_matrix() const noexcept { return added_mass_; }
   const Eigen::Matrix3d& damping_matrix() const noexcept { return damping_; }
   // Far-field amplitude of the unit-velocity radiation potential of sway, heave,
-  // roll (index 0, 1, 2) towards y -> +inf: phi_j -> A_j e^{K z} e^{-i K y}, and
-  // towards y -> -inf: phi_j -> A'_j e^{K z} e^{i K y}. For a mirror-symmetric
-  // section A' = -A (sway, roll) resp. A (heave). The radiated wave per unit motion
-  // amplitude is K |A_j|, and energy conservation gives
-  // b_ij = rho omega Re(A_i conj(A_j) + A'_i conj(A'_j)) / 2 (b_jj = rho omega |A_j|^2 when symmetric).
+  // roll (index 0, 1, 2) towards y -> +inf: phi_j -> A_j f(z) e^{-i k0 y}, and
+  // towards y -> -inf: phi_j -> A'_j f(z) e^{i k0 y}, f(z) = cosh k0(z + h) / cosh k0 h
+  // (e^{K z} and k0 = K in deep water). For a mirror-symmetric section A' = -A
+  // (sway, roll) resp. A (heave). The radiated wave per unit velocity amplitude is
+  // (omega/g) |A_j|, and energy conservation (flux rho g a^2 C_g / 2 each way) gives
+  // b_ij = (rho omega^2 C_g / g) Re(A_i conj(A_j) + A'_i conj(A'_j)), in deep water
+  // (C_g = g / 2 omega) rho omega Re(...) / 2 (b_jj = rho omega |A_j|^2 when symmetric).
   const std::array<std::complex<double>, 3>& far_field_amplitude() const noexcept { return far_field_; }
   const std::array<std::complex<double>, 3>& far_field_amplitude_starboard() const noexcept {
     return far_field_starboard_;
@@ -157,6 +175,7 @@ class CloseFitSolution final : public SectionSolution {
   SectionCoefficients coefficients_;
   Eigen::Matrix3d added_mass_ = Eigen::Matrix3d::Zero(), damping_ = Eigen::Matrix3d::Zero();
   double rho_ = 0.0, g_ = 0.0;
+  double depth_ = std::numeric_limits<double>::infinity();
   std::array<std::complex<double>, 3> far_field_{}, far_field_starboard_{};
   Eigen::MatrixX3cd potential_;
 };
@@ -173,7 +192,8 @@ class CloseFit final : public SectionModel {
   std::unique_ptr<PreparedSection> prepare_section(const Section& section) const override;
 
   // The same in two steps, to panel a section once and solve it at many frequencies.
-  // Throws Error for sections the method does not take (empty; finite depth at solve).
+  // Throws Error for sections the method does not take (empty; at solve, a water
+  // depth not greater than the section's draft).
   std::shared_ptr<const CloseFitSection> prepare(const Section& section) const;
   std::unique_ptr<CloseFitSolution> solve(std::shared_ptr<const CloseFitSection> panels, double omega,
                                           const Environment& env) const;
