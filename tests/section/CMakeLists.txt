@@ -14,3 +14,4 @@ seastrip_test(test_closefit_multi SOURCES test_closefit_multi.cpp LINK seastrip_
 seastrip_test(test_closefit_catamaran SOURCES test_closefit_catamaran.cpp LINK seastrip_strip)
 # Finite depth: the Green function and the section solvers in water of finite depth.
 seastrip_test(test_finite_depth_green SOURCES test_finite_depth_green.cpp LINK seastrip_section)
+seastrip_test(test_closefit_depth SOURCES test_closefit_depth.cpp LINK seastrip_section)
