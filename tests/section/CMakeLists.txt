@@ -15,3 +15,4 @@ seastrip_test(test_closefit_catamaran SOURCES test_closefit_catamaran.cpp LINK s
 # Finite depth: the Green function and the section solvers in water of finite depth.
 seastrip_test(test_finite_depth_green SOURCES test_finite_depth_green.cpp LINK seastrip_section)
 seastrip_test(test_closefit_depth SOURCES test_closefit_depth.cpp LINK seastrip_section)
+seastrip_test(test_closefit_depth_validation SOURCES test_closefit_depth_validation.cpp LINK seastrip_section VALIDATION)
