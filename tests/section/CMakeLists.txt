@@ -16,3 +16,4 @@ seastrip_test(test_closefit_catamaran SOURCES test_closefit_catamaran.cpp LINK s
 seastrip_test(test_finite_depth_green SOURCES test_finite_depth_green.cpp LINK seastrip_section)
 seastrip_test(test_closefit_depth SOURCES test_closefit_depth.cpp LINK seastrip_section)
 seastrip_test(test_closefit_depth_validation SOURCES test_closefit_depth_validation.cpp LINK seastrip_section VALIDATION)
+seastrip_test(test_section_depth SOURCES test_section_depth.cpp LINK seastrip_section)

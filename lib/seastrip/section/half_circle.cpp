@@ -73,6 +73,19 @@ class HalfCircleSolution final : public SectionSolution {
   Environment env_;
 };
 
+// The closed forms are deep-water ones throughout (half-cylinder added mass,
+// Ursell's deep-water semicircle for the damping, e^{kz} pressure on the box);
+// correcting only the added mass for depth (e.g. Koo & Kim 2015's high-frequency
+// factors) would leave the damping and the forces in deep water, so a finite
+// depth is refused, naming the methods that solve it.
+void check_deep(const Environment& env) {
+  if (!env.deep_water())
+    throw Error(fmt::format("half-circle method: its closed forms are for deep water, but the water depth is {} m; "
+                            "use method 'closefit' (or 'lewis', which solves finite depth by close-fit on the Lewis "
+                            "contour)",
+                            env.depth));
+}
+
 void check(double breadth, double draft) {
   if (!(breadth > 0.0) || !(draft > 0.0) || !std::isfinite(breadth) || !std::isfinite(draft))
     throw Error(fmt::format("half-circle method needs B > 0 and T > 0 (got B = {}, T = {})", breadth, draft));
@@ -87,6 +100,7 @@ HalfCircleSectionModel::HalfCircleSectionModel(HalfCircleOptions options) : opti
 }
 
 SectionCoefficients HalfCircleSectionModel::infinite_frequency(double breadth, const Environment& env) const {
+  check_deep(env);
   SectionCoefficients c;
   c.omega = std::numeric_limits<double>::infinity();
   const double half_cylinder = env.rho * pi * breadth * breadth / 8.0;  // eq. 3.32
@@ -98,6 +112,7 @@ SectionCoefficients HalfCircleSectionModel::infinite_frequency(double breadth, c
 std::unique_ptr<SectionSolution> HalfCircleSectionModel::solve(double breadth, double draft, double omega,
                                                                const Environment& env) const {
   check(breadth, draft);
+  check_deep(env);
   if (!(omega > 0.0)) throw Error(fmt::format("half-circle method: omega must be > 0, got {}", omega));
   SectionCoefficients c = infinite_frequency(breadth, env);
   c.omega = omega;

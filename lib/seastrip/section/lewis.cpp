@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/section/close_fit.hpp"
 #include "seastrip/section/exponential_integral.hpp"
 
 namespace seastrip {
@@ -193,7 +194,10 @@ struct Strengths {
 State solve_stage(const LewisForm& f, double omega, const Environment& env, const UrsellTasaiOptions& opt, int cap,
                   int start) {
   if (!(omega > 0.0) || !std::isfinite(omega)) throw Error(fmt::format("Ursell-Tasai: omega must be > 0, got {}", omega));
-  if (!env.deep_water()) throw Error("Ursell-Tasai: only deep water is implemented");
+  if (!env.deep_water())
+    throw Error(fmt::format("Ursell-Tasai: the multipole solution is for deep water (depth {} m given); the Lewis "
+                            "section model solves finite depth by close-fit on the Lewis contour",
+                            env.depth));
   if (!(f.scale > 0.0)) throw Error("Ursell-Tasai: Lewis form has no size");
   if (!conformal(f.a1, f.a3))
     throw Error(fmt::format("Ursell-Tasai: Lewis form a1 = {}, a3 = {} is not conformal", f.a1, f.a3));
@@ -616,8 +620,57 @@ LewisRadiation solve_ursell_tasai(const LewisForm& form, double omega, const Env
   return solve_state(form, omega, env, options).radiation;
 }
 
+namespace {
+
+// The exact Lewis contour as a section (port half, keel to waterline, 200
+// points uniform in the mapping angle) for close-fit in finite depth.
+Section lewis_contour(const LewisForm& form) {
+  std::vector<Point2> half = form.port_half(200);
+  half.front().x() = 0.0;  // on the centreplane and the waterline exactly
+  half.back().y() = 0.0;
+  return section_from_port_half(half);
+}
+
+// A close-fit solution of the Lewis contour with the form's own warnings.
+class LewisContourSolution final : public SectionSolution {
+ public:
+  LewisContourSolution(std::unique_ptr<CloseFitSolution> solution, std::vector<std::string> warnings)
+      : solution_(std::move(solution)), warnings_(std::move(warnings)) {}
+  const SectionCoefficients& coefficients() const override { return solution_->coefficients(); }
+  SectionWaveForce wave_force(double heading_rad) const override { return solution_->wave_force(heading_rad); }
+  SectionWaveForce wave_force_at_speed(double heading_rad, double wave_frequency) const override {
+    return solution_->wave_force_at_speed(heading_rad, wave_frequency);
+  }
+  std::vector<std::string> warnings() const override { return warnings_; }
+
+ private:
+  std::unique_ptr<CloseFitSolution> solution_;
+  std::vector<std::string> warnings_;
+};
+
+class PreparedLewis final : public PreparedSection {
+ public:
+  PreparedLewis(const LewisSectionModel& model, LewisForm form)
+      : model_(model), form_(std::move(form)), panels_(CloseFit().prepare(lewis_contour(form_))) {}
+  std::unique_ptr<SectionSolution> solve(double omega, const Environment& env) const override {
+    if (env.deep_water()) return model_.solve(form_, omega, env);
+    return std::make_unique<LewisContourSolution>(CloseFit().solve(panels_, omega, env), form_.warnings);
+  }
+
+ private:
+  const LewisSectionModel& model_;
+  LewisForm form_;
+  std::shared_ptr<const CloseFitSection> panels_;
+};
+
+}  // namespace
+
 std::unique_ptr<SectionSolution> LewisSectionModel::solve(const LewisForm& form, double omega,
                                                           const Environment& env) const {
+  if (!env.deep_water()) {
+    return std::make_unique<LewisContourSolution>(CloseFit().solve(CloseFit().prepare(lewis_contour(form)), omega, env),
+                                                  form.warnings);
+  }
   return std::make_unique<LewisSolution>(form, solve_state(form, omega, env, options_), env);
 }
 
@@ -626,8 +679,17 @@ std::unique_ptr<SectionSolution> LewisSectionModel::solve(const Section& section
   return solve(lewis_form(section), omega, env);
 }
 
+SectionCoefficients LewisSectionModel::infinite_frequency(const LewisForm& form, const Environment& env) const {
+  if (!env.deep_water()) return CloseFit().infinite_frequency(lewis_contour(form), env);
+  return lewis_infinite_frequency(form, env);
+}
+
 SectionCoefficients LewisSectionModel::infinite_frequency(const Section& section, const Environment& env) const {
-  return lewis_infinite_frequency(lewis_form(section), env);
+  return infinite_frequency(lewis_form(section), env);
+}
+
+std::unique_ptr<PreparedSection> LewisSectionModel::prepare_section(const Section& section) const {
+  return std::make_unique<PreparedLewis>(*this, lewis_form(section));
 }
 
 }  // namespace seastrip

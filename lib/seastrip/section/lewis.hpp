@@ -19,7 +19,11 @@
 // source (heave) or wave dipole (sway, roll) at the origin plus multipoles in
 // varsigma that each satisfy the free-surface condition, their strengths fitted
 // to the body condition (on the stream function) by least squares at points on
-// the contour. Deep water only.
+// the contour. Deep water only: in water of finite depth the model solves the
+// exact Lewis contour by close-fit with the finite-depth Green function
+// (close_fit.hpp, finite_depth_green.hpp) instead, since Ursell's multipoles
+// satisfy the deep-water free-surface condition term by term and would need a
+// new expansion for the bottom.
 
 #include <complex>
 #include <memory>
@@ -117,13 +121,17 @@ struct LewisRadiation {
   double last_change = 0.0; // the relative change at the last step
 };
 
-// Solves the Ursell-Tasai problem. omega > 0 [rad/s]; deep water.
+// Solves the Ursell-Tasai problem. omega > 0 [rad/s]; deep water (Error otherwise).
 LewisRadiation solve_ursell_tasai(const LewisForm& form, double omega, const Environment& env,
                                   const UrsellTasaiOptions& options = {});
 
 // The Lewis-form section model (SectionModel "lewis"). Wave forces: Froude-Krylov
 // from the incident pressure integrated over the Lewis contour; diffraction in
 // the STF form from the radiation potentials on the contour (lewis.cpp).
+//
+// Finite depth: close-fit (its default panels, 32 on the half contour) on the
+// Lewis contour sampled at 200 points uniform in the mapping angle, with the
+// form's warnings; prepare_section panels it once per strip.
 class LewisSectionModel final : public SectionModel {
  public:
   explicit LewisSectionModel(UrsellTasaiOptions options = {}) : options_(options) {}
@@ -134,6 +142,9 @@ class LewisSectionModel final : public SectionModel {
 
   // The same for a Lewis form given directly (the CLI's --lewis B,T,SIGMA, tests).
   std::unique_ptr<SectionSolution> solve(const LewisForm& form, double omega, const Environment& env) const;
+  SectionCoefficients infinite_frequency(const LewisForm& form, const Environment& env) const;
+  // The form fitted once, and its close-fit panels for finite depth.
+  std::unique_ptr<PreparedSection> prepare_section(const Section& section) const override;
 
  private:
   UrsellTasaiOptions options_;
