@@ -66,6 +66,38 @@ void BM_CloseFitSection100Frequencies(benchmark::State& state) {
 }
 BENCHMARK(BM_CloseFitSection100Frequencies)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
+// Finite depth: the same semicircle at h/T = 1.5 and 3 (second argument 10 h/T; 0
+// for deep water, the reference measured in the same run). The per-depth work
+// (bottom-image Rankine part, the remainder's node factors) is done at the first
+// frequency of each iteration, as a strip's first frequency does it; per
+// frequency the remainder adds two matrix products (node factors x panel
+// factors) and the pole nodes (finite_depth_green.hpp).
+void BM_CloseFitDepth100Frequencies(benchmark::State& state) {
+  CloseFitOptions options;
+  options.panels = static_cast<int>(state.range(0));
+  const CloseFit cf(options);
+  const Section s = semicircle();
+  Environment env;
+  if (state.range(1) > 0) env.depth = 0.1 * static_cast<double>(state.range(1));  // T = 1
+  const auto omega = frequencies();
+  for (auto _ : state) {
+    const auto panels = cf.prepare(s);
+    for (double w : omega) {
+      const auto sol = cf.solve(panels, w, env);
+      benchmark::DoNotOptimize(sol->coefficients().b33);
+      benchmark::DoNotOptimize(sol->wave_force(0.5 * std::numbers::pi));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(omega.size()));
+}
+BENCHMARK(BM_CloseFitDepth100Frequencies)
+    ->Args({32, 0})
+    ->Args({32, 15})
+    ->Args({32, 30})
+    ->Args({16, 0})
+    ->Args({16, 15})
+    ->Unit(benchmark::kMillisecond);
+
 // The same through the generic SectionModel interface, which panels the section
 // again at every call.
 void BM_CloseFitInterface100Frequencies(benchmark::State& state) {

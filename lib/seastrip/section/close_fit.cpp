@@ -696,13 +696,23 @@ void check_depth(const CloseFitSection& sec, double depth) {
 // (rows (panel sigma) + constant: matrix-vector products instead of a third
 // matrix product).
 struct RemainderPotential {
-  Eigen::MatrixXd grid_rows, grid_panel;     // body rows x grid columns (weighted), grid columns x panels
-  Eigen::MatrixXcd extra_rows, extra_panel;  // the same for the extension and pole nodes
-  Eigen::RowVectorXd constant;               // c times the panel lengths (and images)
+  const Eigen::MatrixXd* rows = nullptr;   // grid value factors (all rows; the body rows are used)
+  const Eigen::MatrixXd* panel = nullptr;  // grid panel factors
+  Eigen::VectorXd weights;                 // grid column weights (real)
+  Eigen::MatrixXcd extra_rows, extra_panel;  // the extension and pole nodes, weights applied
+  Eigen::RowVectorXd constant;             // c times the panel lengths (and images)
+  Index body = 0;
   Eigen::VectorXcd operator()(const Eigen::Ref<const Eigen::VectorXcd>& sigma) const {
-    Eigen::VectorXcd out = grid_rows.cast<cd>() * (grid_panel.cast<cd>() * sigma);
+    // Real factors times complex strengths, part by part (no complex copies).
+    Eigen::VectorXd re = *panel * sigma.real(), im = *panel * sigma.imag();
+    re.array() *= weights.array();
+    im.array() *= weights.array();
+    Eigen::VectorXcd out(body);
+    out.real() = rows->topRows(body) * re;
+    out.imag() = rows->topRows(body) * im;
     if (extra_rows.cols() > 0) out += extra_rows * (extra_panel * sigma);
-    out.array() += (constant.cast<cd>() * sigma)(0);
+    const cd c(constant * sigma.real(), constant * sigma.imag());
+    out.array() += c;
     return out;
   }
 };
@@ -716,13 +726,17 @@ RemainderPotential add_remainder(const CloseFitSection& sec, const CloseFitDepth
   const DepthFactors& F = depth.grid_factors;
   const int per = F.per_node;
   const std::size_t G = rem.grid_nodes(), all = rem.nodes().size();
-  const Eigen::VectorXd wg = column_weights(rem, 0, G, per).real();
-  const Eigen::VectorXcd wx = column_weights(rem, G, all, per);
   RemainderPotential out;
-  const Eigen::MatrixXd dn_rows = F.dn[cc] * wg.asDiagonal();
-  A.topRows(N).real() += dn_rows * F.panel[cc];
-  out.grid_rows = F.value[cc].topRows(N) * wg.asDiagonal();
-  out.grid_panel = F.panel[cc];
+  out.weights = column_weights(rem, 0, G, per).real();
+  const Eigen::VectorXcd wx = column_weights(rem, G, all, per);
+  out.rows = &F.value[cc];
+  out.panel = &F.panel[cc];
+  out.body = N;
+  // d/dn: (dn W) panel, W the diagonal of weights, into the body rows' real part.
+  const Eigen::MatrixXd weighted_panel = out.weights.asDiagonal() * F.panel[cc];
+  Eigen::MatrixXd dn(N, P);
+  dn.noalias() = F.dn[cc] * weighted_panel;
+  A.topRows(N).real() += dn;
   const bool has_extra = all > G;
   if (has_extra) {
     const Eigen::MatrixXcd panel = extra.panel[cc].cast<cd>();
@@ -736,7 +750,9 @@ RemainderPotential add_remainder(const CloseFitSection& sec, const CloseFitDepth
   out.constant.resize(P);
   for (Index j = 0; j < P; ++j) out.constant(j) = image_factor * rem.constant() * length[static_cast<std::size_t>(j)];
   if (nl > 0) {
-    Eigen::MatrixXcd lid = ((F.value[cc].bottomRows(nl) * wg.asDiagonal()) * F.panel[cc]).cast<cd>();
+    Eigen::MatrixXd lid_grid(nl, P);
+    lid_grid.noalias() = F.value[cc].bottomRows(nl) * weighted_panel;
+    Eigen::MatrixXcd lid = lid_grid.cast<cd>();
     if (has_extra) lid += (extra.value[cc].bottomRows(nl).cast<cd>() * wx.asDiagonal()) * extra.panel[cc].cast<cd>();
     lid += depth.lid_potential[cc].cast<cd>();
     lid.rowwise() += out.constant.cast<cd>();
