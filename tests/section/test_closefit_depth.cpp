@@ -82,7 +82,9 @@ TEST(CloseFitDepth, FiniteEverywhereDownToAGapOfFivePercent) {
 
 TEST(CloseFitDepth, MeetsDeepWaterAsTheDepthGrows) {
   // The finite-depth solver at h = 1000 T against the deep-water one (relative
-  // 1e-4 on a33, b33, a22, b22, a44, b44 and the beam-sea forces). The bottom's
+  // 1e-4 on a33, b33, a22, b22, a44, b44 and the beam-sea forces; at K T = 0.1,
+  // K h = 100, still the finite-depth solver, beyond the switch to deep water at
+  // K h >= 150 for the others). The bottom's
   // effect decays as 1/(K h)^2 (the deep source's non-wave near field, test_finite_depth_green),
   // so large depths, not k h >= pi, are where the two meet to 1e-4: at K h = pi
   // the heave added mass of this box still differs by percents.
@@ -113,9 +115,38 @@ TEST(CloseFitDepth, MeetsDeepWaterAsTheDepthGrows) {
     EXPECT_LT(at_200, 0.2 * at_20) << KT;
   }
   const SectionCoefficients inf_d = cf.infinite_frequency(*panels, env);
-  const SectionCoefficients inf_f = cf.infinite_frequency(*panels, depth(5000.0));
+  // (h = 1000 m < 150 B: still the finite-depth solver, at K = inf.)
+  const SectionCoefficients inf_f = cf.infinite_frequency(*panels, depth(1000.0));
+  EXPECT_NE(inf_f.a33, inf_d.a33);
   EXPECT_NEAR(inf_f.a33 / inf_d.a33, 1.0, 1e-4);
   EXPECT_NEAR(inf_f.a22 / inf_d.a22, 1.0, 1e-4);
+}
+
+TEST(CloseFitDepth, SwitchesToDeepWaterContinuously) {
+  // Deep-water solver from K h >= 150 and h >= 150 max(B, T) (close_fit.hpp): at
+  // the switch the finite-depth solution differs from the deep one by <= 1.5e-5
+  // of the mode's scale (measured 1.2e-5 on this box, heave at K T = 2), so the
+  // coefficients step by no more than that.
+  const CloseFit cf = close_fit(32);
+  const Section box = rectangle(4.0, 1.0);  // size max(B, T) = 4: switch at h = 600
+  const auto panels = cf.prepare(box);
+  for (double KT : {0.5, 2.0}) {
+    const double omega = omega_of(KT, 1.0);
+    const SectionCoefficients deep = cf.solve(panels, omega, env)->coefficients();
+    const SectionCoefficients above = cf.solve(panels, omega, depth(601.0))->coefficients();
+    const SectionCoefficients below = cf.solve(panels, omega, depth(599.0))->coefficients();
+    EXPECT_EQ(above.a33, deep.a33);
+    EXPECT_EQ(above.b22, deep.b22);
+    EXPECT_NE(below.a33, deep.a33);  // still the finite-depth solver
+    const double s33 = std::max(deep.a33, deep.b33 / omega), s22 = std::max(deep.a22, deep.b22 / omega);
+    EXPECT_LT(std::abs(below.a33 - deep.a33) / s33, 2e-5) << KT;
+    EXPECT_LT(std::abs(below.b33 - deep.b33) / omega / s33, 2e-5) << KT;
+    EXPECT_LT(std::abs(below.a22 - deep.a22) / s22, 2e-5) << KT;
+    EXPECT_LT(std::abs(below.b22 - deep.b22) / omega / s22, 2e-5) << KT;
+  }
+  // Long waves never switch: at K h = 60 the bottom still shows (1/(K h)^2).
+  const double omega = omega_of(0.1, 1.0);
+  EXPECT_NE(cf.solve(panels, omega, depth(601.0))->coefficients().a33, cf.solve(panels, omega, env)->coefficients().a33);
 }
 
 TEST(CloseFitDepth, FullSolveAgreesWithTheMirroredOne) {

@@ -474,6 +474,7 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
   }
   deepest_ = -z_min;
   reach_ = mirrored_ ? 2.0 * std::max(std::abs(y_min), std::abs(y_max)) : y_max - y_min;
+  half_breadth_ = 0.5 * reach_;
 }
 
 
@@ -690,6 +691,14 @@ void check_depth(const CloseFitSection& sec, double depth) {
                             depth, sec.deepest()));
 }
 
+// Deep enough for the deep-water solver (close_fit.hpp): K h >= 150 and h >= 150
+// times the section's size, where the finite-depth solution differs from the
+// deep one by <= 1.5e-5 of each mode's scale.
+bool deep_enough(double K, double h, const CloseFitSection& sec) {
+  const double size = std::max(sec.deepest(), 2.0 * sec.half_breadth());
+  return K * h >= 150.0 && h >= 150.0 * size;
+}
+
 // dG for one problem (c: 0 symmetric or full, 1 antisymmetric): adds its normal
 // derivatives to the body rows of A and -i K w (ln r_b + dG) to the lid rows, and
 // keeps the factors that give dG's part of the body potentials for any strengths
@@ -848,8 +857,8 @@ SectionCoefficients CloseFit::infinite_frequency(const CloseFitSection& sec, con
     A[static_cast<std::size_t>(c)] = sec.rankine_normal_[static_cast<std::size_t>(c)].leftCols(N);
     pot[static_cast<std::size_t>(c)] = sec.rankine_potential_[static_cast<std::size_t>(c)].leftCols(N);
   }
-  if (!env.deep_water()) {
-    check_depth(sec, env.depth);
+  if (!env.deep_water()) check_depth(sec, env.depth);
+  if (!env.deep_water() && !deep_enough(std::numeric_limits<double>::infinity(), env.depth, sec)) {
     const auto depth = sec.depth_terms(env.depth);
     const FiniteDepthRemainder rem(std::numeric_limits<double>::infinity(), depth->grid);
     const DepthFactors& F = depth->grid_factors;
@@ -888,13 +897,11 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
     throw Error("close-fit: the frequency must be positive and finite (got " + std::to_string(omega) + " rad/s)");
   }
   const CloseFitSection& sec = *panels;
-  const bool finite = !env.deep_water();
-  std::shared_ptr<const CloseFitDepthTerms> depth;
-  if (finite) {
-    check_depth(sec, env.depth);
-    depth = sec.depth_terms(env.depth);
-  }
   const double K = omega * omega / env.g;
+  if (!env.deep_water()) check_depth(sec, env.depth);
+  const bool finite = !env.deep_water() && !deep_enough(K, env.depth, sec);
+  std::shared_ptr<const CloseFitDepthTerms> depth;
+  if (finite) depth = sec.depth_terms(env.depth);
   const double log_K = std::log(K);
   const double inv_K = 1.0 / K;
   const Index N = sec.n_body_, P = sec.n_body_ + sec.n_lid_;
@@ -1040,7 +1047,7 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
   sol->section_ = std::move(panels);
   sol->rho_ = env.rho;
   sol->g_ = env.g;
-  sol->depth_ = env.depth;
+  sol->depth_ = finite ? env.depth : std::numeric_limits<double>::infinity();
   pressure_coefficients(sec, sol->potential_, env.rho, omega, sol->added_mass_, sol->damping_);
   sol->coefficients_ = coefficients_from(omega, sol->added_mass_, sol->damping_);
 

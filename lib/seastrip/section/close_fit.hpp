@@ -41,10 +41,34 @@
 //   diffraction potential's force into an integral of phi_j times the incident
 //   wave's normal velocity), so any number of headings costs no new solve.
 //
+// - Finite water depth h (Environment::depth): the Green function of water of
+//   depth h, G = G_inf(K) + ln r_b + dG (finite_depth_green.hpp): the deep-water
+//   source as above, the Rankine panel integral of the source's image in the
+//   bottom, and a regular remainder dG assembled from wavenumber-node factors as
+//   matrix products (the mirror images by the same symmetric/antisymmetric
+//   combinations). The lid keeps its damped condition: G_inf satisfies the
+//   free-surface condition with the same K as the finite-depth G, so ln r_b + dG
+//   enters the lid rows only through the -i K w term. Far field, energy and wave
+//   forces use the finite-depth wavenumber, mode shape cosh k(z + h)/cosh kh and
+//   group velocity. The depth must exceed the section's draft (Error otherwise).
+//   Switch to deep water: where K h >= 150 and h >= 150 max(B, T) (B the section's
+//   breadth, T its draft) the deep-water solver is used; the bottom's effect on
+//   the coefficients decays only algebraically, as 0.14 / (K h)^2 (the deep
+//   source's non-wave near field reflected at the bottom) plus 0.15 (B / h)^2 (the
+//   body's own near field), measured on a semicircle and boxes of B/T = 2, 4
+//   (test_closefit_depth.cpp), so there the two differ by <= 1.5e-5 of each
+//   mode's scale; nearer, the finite-depth solver meets the deep one continuously
+//   (k h >= pi is not deep in this sense: at K h = 3 and h = 30 T heave still
+//   differs by 3%).
+//
 // The per-section work (panelling, the frequency-independent Rankine part of the
 // influence matrices) sits in CloseFitSection, made once and shared by all
 // frequencies; per frequency only the wave part (one E1 per panel end and field
-// point) and two complex LU factorisations remain.
+// point) and two complex LU factorisations remain. In finite depth the bottom
+// image's Rankine part and the remainder's grid-node factors are made once per
+// depth (at the first frequency) and kept; per frequency the remainder costs two
+// real matrix products (N x 2M by 2M x P, M ~ 40-130 nodes) and the pole nodes:
+// 1.5-2.2x the deep-water cost per section-frequency (bench_closefit.cpp).
 
 #include <Eigen/Core>
 #include <array>
@@ -98,6 +122,8 @@ class CloseFitSection {
   // The depth of the deepest panel end below the waterline [m]: the draft the
   // water depth must exceed.
   double deepest() const noexcept { return deepest_; }
+  // Half the largest horizontal extent of the panels (mirror images included).
+  double half_breadth() const noexcept { return half_breadth_; }
 
  private:
   friend class CloseFit;
@@ -123,6 +149,7 @@ class CloseFitSection {
   std::vector<double> lid_weight_;  // w(y) = 1 - ((y - y_c) / b_c)^2 at the lid midpoints
   double deepest_ = 0.0;  // -min z over the panel ends
   double reach_ = 0.0;    // the largest |y - eta| between a field point and a source (mirrors included)
+  double half_breadth_ = 0.0;
   // Finite depth (close_fit.cpp): the bottom-image Rankine part and the panel
   // factors of the remainder's wavenumber grid, made at the first solve in a
   // depth and kept for the next (one depth at a time; a run has one depth).

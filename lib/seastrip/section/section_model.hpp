@@ -6,10 +6,13 @@
 //  - per unit length, about the point where the centreplane meets the calm
 //    waterline (y = 0, z = 0), y to port, z up;
 //  - complex amplitudes with e^{i omega t}: x(t) = Re{X e^{i omega t}};
-//  - deep water;
+//  - deep water, or water of finite depth Environment::depth, which close-fit and
+//    Lewis (by close-fit on the Lewis contour) honour and half-circle refuses
+//    with an Error; a depth not greater than the section's draft is an Error;
 //  - incident wave zeta = zeta_a cos(omega t - k (x cos beta + y sin beta)),
 //    so at the section (x = 0) the strip sees the transverse wavenumber
-//    k sin(beta) and the vertical decay e^{k z} of the full wavenumber k.
+//    k sin(beta) and the vertical decay e^{k z} (cosh k(z + h) / cosh kh in
+//    finite depth) of the full wavenumber k.
 
 #include <array>
 #include <complex>
@@ -77,7 +80,8 @@ class SectionSolution {
   virtual SectionWaveForce wave_force(double heading_rad) const = 0;
   // With forward speed the section oscillates at the encounter frequency
   // (coefficients().omega) while the incident wave has its own frequency
-  // omega_0 and wavenumber omega_0^2 / g; STF (1970) take the radiation
+  // omega_0 and wavenumber (omega_0^2 / g, or from omega_0^2 = g k tanh kh in finite
+  // depth); STF (1970) take the radiation
   // potentials at the encounter frequency and the incident wave at its own.
   // Methods that have this override it; the default serves omega_0 == omega only.
   virtual SectionWaveForce wave_force_at_speed(double heading_rad, double wave_frequency) const {
