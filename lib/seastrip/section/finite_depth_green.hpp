@@ -56,27 +56,38 @@
 // point and one of the source point, over wavenumber nodes:
 //   dG = c + sum_m [a_m e^{k_m z} e^{k_m zeta} + b_m C_m(z) C_m(zeta)] cos k_m (y - eta),
 // so that the solver assembles its panel integrals as matrix products (the panel
-// integral of e^{k zeta} e^{+-i k eta} along a straight panel is exact). The nodes
-// are Gauss-Legendre (12 points per interval) on intervals of [0, k_end]:
-//  - graded from 0 (widths pi/(4h), then doubling), since the integrand's
-//    nearest complex singularities are at +-i k_1, k_1 > pi/(2h);
-//  - no wider than 2 pi / X_max (X_max the largest |y - eta| it is used at, one
-//    oscillation of cos kX per interval: relative error ~ (pi)^24/24! ~ 1e-12);
-//  - with K and k0 as interval ends; the poles are subtracted over the whole of
-//    [0, k_end] (PV int_0^{k_end} dk/(k - k_p) = ln((k_end - k_p)/k_p)), which
-//    leaves two extra nodes at K and k0 (a_K = 2 [ln - sum_m w_m/(k_m - K)], b_0 likewise
-//    with r_0) that also carry the imaginary part of (3);
-//  - k_end = max(27 / (2h - d), 1.5 k0): beyond, the integrand is below e^{-27}
-//    of its size at k = 0. The regulariser e^{-k}/k is replaced by e^{-k l}/k with
-//    l = 2h - d (int_0^inf (e^{-k} - e^{-kl})/k dk = ln l), integrated with the
-//    same nodes, its tail beyond k_end added as E1(k_end l).
-// When K / 2 > 27 / (2h - d) (then K h > 27), the two poles and the imaginary part
-// cancel to e^{-2Kh} < 1e-23 and are left out, and [0, 27/(2h - d)] has no pole.
+// integral of e^{k (+-zeta + i eta)} along a straight panel is exact). The nodes
+// are Gauss-Legendre on intervals of [0, k_end]:
+//  - graded from 0 (widths pi/(2h), then doubling), since the integrand's
+//    nearest complex singularities are the poles of q at +-i k_1, k_1 > pi/(2h);
+//  - no wider than the phase span Theta = width X_max the rule resolves (X_max the
+//    largest |y - eta| the nodes are used at): Theta/2 = (1e-10 n! e^{k l})^{1/n}
+//    for the n-point rule (error ~ (Theta/2)^{2n}/(2n)!, allowed to grow where the
+//    envelope e^{-k l} has decayed); 8 points where that suffices, else 16;
+//  - the poles subtracted over the whole of [0, k_end]: with F the rest of the
+//    integrand, PV int F/(k - k_p) = int [F(k) - F(k_p)]/(k - k_p) + F(k_p)
+//    ln((k_end - k_p)/k_p), so the integrand left is analytic at the poles and
+//    they need not be interval ends; this leaves two extra nodes at K and k0
+//    (a_K = 2 [ln((k_end - K)/K) - sum_m w_m/(k_m - K)], b_0 likewise with r_0)
+//    that also carry the imaginary part of (3). q also has a pole at -k0 (q is
+//    even but for (k + K)/k and e^{-kh}), residue r_0 (K - k0)/(K + k0) e^{2 k0 h}
+//    in q C C, which lies close to the first interval in long waves on shallow
+//    water (k0 h small) and is subtracted the same way there (k0 h < 2);
+//  - k_end = max(27 / l, 1.5 k0), l = 2h - d: beyond, the integrand is below
+//    e^{-27} of its size at k = 0. The nodes on [0, 27/l] depend on h, X_max and d
+//    only (FiniteDepthGrid: a section's factors at them are made once per depth),
+//    those on [27/l, 1.5 k0] (short waves) per frequency. The regulariser e^{-k}/k
+//    is replaced by e^{-k l}/k (int_0^inf (e^{-k} - e^{-kl})/k dk = ln l),
+//    integrated with the same nodes, its tail beyond k_end added as E1(k_end l).
+// When K / 2 > 27 / l (then K h > 27), the two poles and the imaginary part
+// cancel to e^{-2Kh} < 1e-23 and are left out, and [0, 27/l] has no pole.
 // K = inf (the high-frequency limit, phi = 0 on z = 0; G_inf = ln r - ln r'):
 // p = -1/k, q = 4 / (k (1 + e^{-2kh})), no poles, no imaginary part.
-// Accuracy: dG to ~1e-10 of ln(h) (against (1) and against a quadrature with
-// 4x the nodes, test_finite_depth_green.cpp). Cost: 12 nodes per interval;
-// ~60-160 nodes for h from 3 to 1.05 drafts at X_max = 4 drafts.
+// Accuracy: G to 2e-9 of (1 + |G|) against (1) at |y - eta| >= h/5, over h = 5.25
+// to 20 and K = 0.002 to 1.5 (test_finite_depth_green.cpp); the free-surface and
+// bottom conditions to 1e-9. Cost: for a 20 m x 5 m section (X_max = 20 m),
+// 114 / 82 / 58 nodes at h = 5.25 / 7.5 / 15 m; for a unit semicircle 72 / 48 at
+// h/T = 1.5 / 3.
 
 #include <complex>
 #include <vector>
