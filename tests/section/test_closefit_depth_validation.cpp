@@ -135,5 +135,38 @@ TEST(CloseFitDepthValidation, LongWaveHeaveDampingAndForce) {
   EXPECT_NEAR(std::abs(cf.solve(panels, 0.01, env)->wave_force(0.5 * pi).total()[1]) / (env.rho * env.g * B), 1.0, 1e-3);
 }
 
+TEST(CloseFitDepthValidation, EnergyAndReciprocityOfAnAsymmetricSection) {
+  // The full 3 x 3 problem (no symmetry: four factor columns per node) of an
+  // asymmetric contour (draft 1.1) at h = 1.6 and 2.5: b_ij from the far-field
+  // amplitudes on both sides, (rho omega^2 C_g / g) Re(A_i A_j* + A'_i A'_j*), and
+  // the reciprocity a_ij = a_ji, b_ij = b_ji, on the scale of the largest diagonal
+  // term and with the tolerances of the same deep-water check
+  // (test_closefit_multi.cpp: 3e-3 and 2e-3 at 128 panels, where the O(1/N)
+  // discretisation error of the corners is 1.6e-3).
+  const CloseFit cf = close_fit(128);
+  const auto panels = cf.prepare(skew_section(false));
+  for (double h : {1.6, 2.5}) {
+    const Environment e = depth(h);
+    for (double omega : {0.8, 1.5, 2.5}) {
+      const auto sol = cf.solve(panels, omega, e);
+      const double Cg = group_velocity(omega, e);
+      const auto& A = sol->far_field_amplitude();
+      const auto& Ap = sol->far_field_amplitude_starboard();
+      const Eigen::Matrix3d& a = sol->added_mass_matrix();
+      const Eigen::Matrix3d& b = sol->damping_matrix();
+      const double sa = a.diagonal().cwiseAbs().maxCoeff(), sb = b.diagonal().cwiseAbs().maxCoeff();
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = 0; j < 3; ++j) {
+          const auto ii = static_cast<Eigen::Index>(i), jj = static_cast<Eigen::Index>(j);
+          const double energy = e.rho * omega * omega * Cg / e.g * std::real(A[i] * std::conj(A[j]) + Ap[i] * std::conj(Ap[j]));
+          EXPECT_LT(std::abs(energy - b(ii, jj)), 3e-3 * sb) << "h " << h << " omega " << omega << " " << i << j;
+          EXPECT_LT(std::abs(b(ii, jj) - b(jj, ii)), 2e-3 * sb) << "h " << h << " omega " << omega << " " << i << j;
+          EXPECT_LT(std::abs(a(ii, jj) - a(jj, ii)), 2e-3 * sa) << "h " << h << " omega " << omega << " " << i << j;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace closefit_test
