@@ -3,19 +3,25 @@
 // finite-depth group velocity, the squeeze flow under a box close to the bottom,
 // and the long-wave limits of heave damping and force.
 //
-// Published 2D finite-depth tables (Yeung 1981, Bai 1977, Kim 1969, Keil 1974)
-// could not be obtained in digitisable form for this work; these checks are
-// independent of the solver's method instead (conservation laws, asymptotic
-// theory), and test_finite_depth_green.cpp checks the Green function against the
+// Published 2D finite-depth tables (Yeung 1981, Bai 1977, Kim 1969, Keil 1974,
+// Porter 2008) could not be obtained in digitisable form for this work; instead
+// an independent method, eigenfunction matching for the heaving rectangle
+// (rectangle_matching.hpp, its values in
+// tests/data/rectangle_heave_finite_depth_matching_computed.csv), and checks
+// independent of any method (conservation laws, asymptotic theory);
+// test_finite_depth_green.cpp checks the Green function against the
 // eigenfunction series.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <complex>
 #include <numbers>
 #include <vector>
 
+#include "rectangle_matching.hpp"
+#include "reference_table.hpp"
 #include "section_shapes.hpp"
 #include "seastrip/section/close_fit.hpp"
 #include "seastrip/wave/dispersion.hpp"
@@ -166,6 +172,41 @@ TEST(CloseFitDepthValidation, EnergyAndReciprocityOfAnAsymmetricSection) {
       }
     }
   }
+}
+
+TEST(CloseFitDepthValidation, RectangleHeaveAgainstEigenfunctionMatching) {
+  // Close-fit (64 panels) against eigenfunction matching for the 20 m x 5 m box
+  // at h/T = 1.05 to 4, KT = 0.02 to 1.5 (the csv), on the mode's scale
+  // max(a33, b33/omega) as in test_closefit_lewis.cpp. Measured worst: a33 0.16%,
+  // b33 0.47% of the scale (close-fit's O(1/N) corner error: 32 panels 2%, 128
+  // panels 0.2% in b33 at h/T = 1.05, where the 0.25 m gap is finest); asked 0.3%
+  // and 1%. Every fourth row of the csv is first re-derived from the matching code
+  // with M = 50 modes (the file has M = 200; M = 50 differs from it by up to 6.2e-4, measured over the
+  // table's depths, most at h/T = 4).
+  const test::Table t = test::read_table("rectangle_heave_finite_depth_matching_computed.csv");
+  const CloseFit cf = close_fit(64);
+  const double B = 20.0, T = 5.0;
+  const auto panels = cf.prepare(rectangle(B, T));
+  double worst_a = 0.0, worst_b = 0.0;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const Environment e = depth(t.number(r, "h_over_T") * T);
+    const double omega = std::sqrt(t.number(r, "KT") / T * e.g);
+    const double s = e.rho * B * T;
+    const double a_ref = t.number(r, "a33_nd") * s, b_ref = t.number(r, "b33_nd") * s * omega;
+    if (r % 4 == 0) {
+      const std::complex<double> m = matching_test::rectangle_heave(0.5 * B, T, omega, e, 50);
+      EXPECT_NEAR(m.real() / a_ref, 1.0, 1e-3) << r;
+      EXPECT_NEAR(-m.imag() * omega / b_ref, 1.0, 1e-3) << r;
+    }
+    const SectionCoefficients c = cf.solve(panels, omega, e)->coefficients();
+    const double scale = std::max(a_ref, b_ref / omega);
+    const double ea = std::abs(c.a33 - a_ref) / scale, eb = std::abs(c.b33 - b_ref) / omega / scale;
+    worst_a = std::max(worst_a, ea);
+    worst_b = std::max(worst_b, eb);
+    EXPECT_LT(ea, 3e-3) << "h/T " << t.number(r, "h_over_T") << " KT " << t.number(r, "KT") << ": " << c.a33 << " vs " << a_ref;
+    EXPECT_LT(eb, 1e-2) << "h/T " << t.number(r, "h_over_T") << " KT " << t.number(r, "KT") << ": " << c.b33 << " vs " << b_ref;
+  }
+  std::printf("close-fit 64 panels vs matching: worst a33 %.2e, b33 %.2e of the mode scale\n", worst_a, worst_b);
 }
 
 }  // namespace
