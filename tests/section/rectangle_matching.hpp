@@ -17,8 +17,9 @@
 //    the keel (0 < u < c). Projecting the first two onto f_n over (0, h) and the
 //    third onto cos(mu_m u) over (0, c) gives N + M + 2 linear equations; N = M h/c
 //    (the modes of both regions resolve the same length scale).
-// With M = 100 the coefficients are converged to ~1e-6 (the corner singularity
-// u^{2/3} limits the rate; M = 25 to 200 change a33 by 3e-6 relative).
+// Convergence in M is algebraic (the corner singularity of the flow limits it):
+// from M = 100 to 200 the coefficients change by <= 3.3e-5 relative over B/T = 4,
+// h/T = 1.05 to 4 (the csv's conv columns), from 50 to 200 by <= 6.2e-4.
 
 #include <Eigen/Dense>
 #include <cmath>

@@ -181,8 +181,8 @@ TEST(CloseFitDepthValidation, RectangleHeaveAgainstEigenfunctionMatching) {
   // b33 0.47% of the scale (close-fit's O(1/N) corner error: 32 panels 2%, 128
   // panels 0.2% in b33 at h/T = 1.05, where the 0.25 m gap is finest); asked 0.3%
   // and 1%. Every fourth row of the csv is first re-derived from the matching code
-  // with M = 50 modes (the file has M = 200; M = 50 differs from it by up to 6.2e-4, measured over the
-  // table's depths, most at h/T = 4).
+  // with M = 50 modes (the file has M = 200; M = 50 differs from it by up to
+  // 6.2e-4, measured over the table's depths).
   const test::Table t = test::read_table("rectangle_heave_finite_depth_matching_computed.csv");
   const CloseFit cf = close_fit(64);
   const double B = 20.0, T = 5.0;
