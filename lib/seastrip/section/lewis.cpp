@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <mutex>
 #include <numbers>
 
 #include "seastrip/core/error.hpp"
@@ -650,17 +651,19 @@ class LewisContourSolution final : public SectionSolution {
 
 class PreparedLewis final : public PreparedSection {
  public:
-  PreparedLewis(const LewisSectionModel& model, LewisForm form)
-      : model_(model), form_(std::move(form)), panels_(CloseFit().prepare(lewis_contour(form_))) {}
+  PreparedLewis(const LewisSectionModel& model, LewisForm form) : model_(model), form_(std::move(form)) {}
   std::unique_ptr<SectionSolution> solve(double omega, const Environment& env) const override {
     if (env.deep_water()) return model_.solve(form_, omega, env);
+    // The close-fit panels of the contour, made at the first finite-depth solve.
+    std::call_once(panelled_, [this] { panels_ = CloseFit().prepare(lewis_contour(form_)); });
     return std::make_unique<LewisContourSolution>(CloseFit().solve(panels_, omega, env), form_.warnings);
   }
 
  private:
   const LewisSectionModel& model_;
   LewisForm form_;
-  std::shared_ptr<const CloseFitSection> panels_;
+  mutable std::once_flag panelled_;
+  mutable std::shared_ptr<const CloseFitSection> panels_;
 };
 
 }  // namespace
