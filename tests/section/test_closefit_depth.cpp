@@ -125,8 +125,10 @@ TEST(CloseFitDepth, MeetsDeepWaterAsTheDepthGrows) {
 TEST(CloseFitDepth, SwitchesToDeepWaterContinuously) {
   // Deep-water solver from K h >= 150 and h >= 150 max(B, T) (close_fit.hpp): at
   // the switch the finite-depth solution differs from the deep one by <= 1.5e-5
-  // of the mode's scale (measured 1.2e-5 on this box, heave at K T = 2), so the
-  // coefficients step by no more than that.
+  // of the mode's scale by the fit 0.14/(K h)^2 + 0.15 (B/h)^2 (measured just
+  // below the switch: <= 8.3e-6 over a semicircle and boxes of B/T = 2 and 4 at
+  // K T = 0.5 to 3; this box 4.5e-6 at K T = 2), so the coefficients step by no
+  // more than that.
   const CloseFit cf = close_fit(32);
   const Section box = rectangle(4.0, 1.0);  // size max(B, T) = 4: switch at h = 600
   const auto panels = cf.prepare(box);
