@@ -41,15 +41,41 @@
 //   diffraction potential's force into an integral of phi_j times the incident
 //   wave's normal velocity), so any number of headings costs no new solve.
 //
+// - Finite water depth h (Environment::depth): the Green function of water of
+//   depth h, G = G_inf(K) + ln r_b + dG (finite_depth_green.hpp): the deep-water
+//   source as above, the Rankine panel integral of the source's image in the
+//   bottom, and a regular remainder dG assembled from wavenumber-node factors as
+//   matrix products (the mirror images by the same symmetric/antisymmetric
+//   combinations). The lid keeps its damped condition: G_inf satisfies the
+//   free-surface condition with the same K as the finite-depth G, so ln r_b + dG
+//   enters the lid rows only through the -i K w term. Far field, energy and wave
+//   forces use the finite-depth wavenumber, mode shape cosh k(z + h)/cosh kh and
+//   group velocity. The depth must exceed the section's draft (Error otherwise).
+//   Switch to deep water: where K h >= 150 and h >= 150 max(B, T) (B the section's
+//   breadth, T its draft) the deep-water solver is used; the bottom's effect on
+//   the coefficients decays only algebraically, as 0.14 / (K h)^2 (the deep
+//   source's non-wave near field reflected at the bottom) plus 0.15 (B / h)^2 (the
+//   body's own near field), measured on a semicircle and boxes of B/T = 2, 4
+//   (test_closefit_depth.cpp), so there the two differ by <= 1.5e-5 of each
+//   mode's scale; nearer, the finite-depth solver meets the deep one continuously
+//   (k h >= pi is not deep in this sense: at K h = 3 and h = 30 T heave still
+//   differs by 3%).
+//
 // The per-section work (panelling, the frequency-independent Rankine part of the
 // influence matrices) sits in CloseFitSection, made once and shared by all
 // frequencies; per frequency only the wave part (one E1 per panel end and field
-// point) and two complex LU factorisations remain.
+// point) and two complex LU factorisations remain. In finite depth the bottom
+// image's Rankine part and the remainder's grid-node factors are made once per
+// depth (at the first frequency) and kept; per frequency the remainder costs two
+// real matrix products (N x 2M by 2M x P, M ~ 40-130 nodes) and the pole nodes:
+// 1.3-2.0x the deep-water cost per section-frequency (bench_closefit.cpp).
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <complex>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <vector>
 
@@ -72,6 +98,8 @@ struct CloseFitOptions {
 // an asymmetric contour), so every piece is panelled about as finely as a
 // symmetric hull's half; lids: lid_panels on a half chord, twice that on a full one.
 
+struct CloseFitDepthTerms;  // close_fit.cpp: the per-depth parts of finite depth
+
 // The panelled section and its frequency-independent influence parts.
 class CloseFitSection {
  public:
@@ -91,6 +119,11 @@ class CloseFitSection {
   // n4 = y n_z - z n_y (roll about the waterline point) of the body panels.
   const Eigen::MatrixX3d& mode_normals() const noexcept { return mode_normal_; }
   const std::vector<Point2>& normals() const noexcept { return normal_; }
+  // The depth of the deepest panel end below the waterline [m]: the draft the
+  // water depth must exceed.
+  double deepest() const noexcept { return deepest_; }
+  // Half the largest horizontal extent of the panels (mirror images included).
+  double half_breadth() const noexcept { return half_breadth_; }
 
  private:
   friend class CloseFit;
@@ -114,6 +147,15 @@ class CloseFitSection {
   // term's ln(-K w) = ln K + ln(-w) without a complex logarithm per frequency.
   std::vector<std::complex<double>> log_minus_w_;
   std::vector<double> lid_weight_;  // w(y) = 1 - ((y - y_c) / b_c)^2 at the lid midpoints
+  double deepest_ = 0.0;  // -min z over the panel ends
+  double reach_ = 0.0;    // the largest |y - eta| between a field point and a source (mirrors included)
+  double half_breadth_ = 0.0;
+  // Finite depth (close_fit.cpp): the bottom-image Rankine part and the panel
+  // factors of the remainder's wavenumber grid, made at the first solve in a
+  // depth and kept for the next (one depth at a time; a run has one depth).
+  std::shared_ptr<const CloseFitDepthTerms> depth_terms(double depth) const;
+  mutable std::mutex depth_mutex_;
+  mutable std::shared_ptr<const CloseFitDepthTerms> depth_terms_;
 };
 
 class CloseFitSolution final : public SectionSolution {
@@ -121,7 +163,8 @@ class CloseFitSolution final : public SectionSolution {
   const SectionCoefficients& coefficients() const override { return coefficients_; }
   SectionWaveForce wave_force(double heading_rad) const override;
   // Forward speed (STF 1970): radiation potentials of this solution's (encounter)
-  // frequency, incident wave of its own frequency omega_0, k_0 = omega_0^2 / g.
+  // frequency, incident wave of its own frequency omega_0 and wavenumber
+  // (omega_0^2 = g k tanh kh in finite depth).
   SectionWaveForce wave_force_at_speed(double heading_rad, double wave_frequency) const override;
   // A section that is not mirror-symmetric says so: its heave couples with sway
   // and roll (a23, a34, b23, b34 in the coefficients), which a consumer reading
@@ -137,11 +180,13 @@ class CloseFitSolution final : public SectionSolution {
   const Eigen::Matrix3d& added_mass_matrix() const noexcept { return added_mass_; }
   const Eigen::Matrix3d& damping_matrix() const noexcept { return damping_; }
   // Far-field amplitude of the unit-velocity radiation potential of sway, heave,
-  // roll (index 0, 1, 2) towards y -> +inf: phi_j -> A_j e^{K z} e^{-i K y}, and
-  // towards y -> -inf: phi_j -> A'_j e^{K z} e^{i K y}. For a mirror-symmetric
-  // section A' = -A (sway, roll) resp. A (heave). The radiated wave per unit motion
-  // amplitude is K |A_j|, and energy conservation gives
-  // b_ij = rho omega Re(A_i conj(A_j) + A'_i conj(A'_j)) / 2 (b_jj = rho omega |A_j|^2 when symmetric).
+  // roll (index 0, 1, 2) towards y -> +inf: phi_j -> A_j f(z) e^{-i k0 y}, and
+  // towards y -> -inf: phi_j -> A'_j f(z) e^{i k0 y}, f(z) = cosh k0(z + h) / cosh k0 h
+  // (e^{K z} and k0 = K in deep water). For a mirror-symmetric section A' = -A
+  // (sway, roll) resp. A (heave). The radiated wave per unit velocity amplitude is
+  // (omega/g) |A_j|, and energy conservation (flux rho g a^2 C_g / 2 each way) gives
+  // b_ij = (rho omega^2 C_g / g) Re(A_i conj(A_j) + A'_i conj(A'_j)), in deep water
+  // (C_g = g / 2 omega) rho omega Re(...) / 2 (b_jj = rho omega |A_j|^2 when symmetric).
   const std::array<std::complex<double>, 3>& far_field_amplitude() const noexcept { return far_field_; }
   const std::array<std::complex<double>, 3>& far_field_amplitude_starboard() const noexcept {
     return far_field_starboard_;
@@ -157,6 +202,7 @@ class CloseFitSolution final : public SectionSolution {
   SectionCoefficients coefficients_;
   Eigen::Matrix3d added_mass_ = Eigen::Matrix3d::Zero(), damping_ = Eigen::Matrix3d::Zero();
   double rho_ = 0.0, g_ = 0.0;
+  double depth_ = std::numeric_limits<double>::infinity();
   std::array<std::complex<double>, 3> far_field_{}, far_field_starboard_{};
   Eigen::MatrixX3cd potential_;
 };
@@ -173,7 +219,8 @@ class CloseFit final : public SectionModel {
   std::unique_ptr<PreparedSection> prepare_section(const Section& section) const override;
 
   // The same in two steps, to panel a section once and solve it at many frequencies.
-  // Throws Error for sections the method does not take (empty; finite depth at solve).
+  // Throws Error for sections the method does not take (empty; at solve, a water
+  // depth not greater than the section's draft).
   std::shared_ptr<const CloseFitSection> prepare(const Section& section) const;
   std::unique_ptr<CloseFitSolution> solve(std::shared_ptr<const CloseFitSection> panels, double omega,
                                           const Environment& env) const;
