@@ -138,7 +138,7 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
     for (std::size_t w = 0; w < nw; ++w) {
       for (std::size_t b = 0; b < nb; ++b) {
         const double omega = in.omega[w];
-        const double k = omega * omega / in.environment.g;
+        const double k = wavenumber(omega, in.environment);  // finite depth too
         const double we = omega - k * U * std::cos(in.headings[b]);
         out.encounter_frequency[s][b][w] = we;
         slow_encounter |= U > 0.0 && strips.solve_frequency(we) != std::abs(we);

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/wave/dispersion.hpp"
 
 namespace seastrip {
 namespace {
@@ -391,8 +392,9 @@ Matrix6d infinite_frequency_added_mass(const std::vector<Strip>& strips, const S
 
 WaveExcitation StripTheory::excitation(double wave_frequency, double heading_rad, double speed) const {
   if (!(wave_frequency > 0.0)) throw Error(fmt::format("wave frequency must be positive, got {}", wave_frequency));
-  // Deep water: the sections are deep-water solutions.
-  const double k = wave_frequency * wave_frequency / env_.g;
+  // The finite-depth wavenumber (k tanh kh = omega^2 / g; deep water omega^2 / g):
+  // the sections are solved in the same water.
+  const double k = wavenumber(wave_frequency, env_);
   const double cb = std::cos(heading_rad);
   const double we = wave_frequency - k * speed * cb;  // encounter frequency (seed eq. 3.29)
   WaveExcitation out;
@@ -416,7 +418,7 @@ WaveExcitation StripTheory::excitation(double wave_frequency, double heading_rad
 
 WaveExcitation StripTheory::excitation_solved_at(double wave_frequency, double heading_rad, double speed,
                                                  double w) const {
-  const double k = wave_frequency * wave_frequency / env_.g;
+  const double k = wavenumber(wave_frequency, env_);
   const double cb = std::cos(heading_rad);
   const SectionSet& set = sections_at(w);
   const double zg = cog_.z();
@@ -448,9 +450,10 @@ WaveExcitation StripTheory::excitation_solved_at(double wave_frequency, double h
     h2_sum += h2;
     h3_sum += h3;
     // Surge: the incident pressure gradient dp/dx = -i k cos(beta) p over the
-    // section's area, p = rho g e^{k z} at its centroid, times (1 + a11/M) for
-    // the Morison diffraction part (StripTheoryOptions).
-    const cd fk1 = I * k * cb * rg * s.section.area * std::exp(k * s.section.centroid.y()) * w0;
+    // section's area, p = rho g e^{k z} at its centroid (cosh k(z + h) / cosh kh
+    // in finite depth, wave/dispersion.hpp), times (1 + a11/M) for the Morison
+    // diffraction part (StripTheoryOptions).
+    const cd fk1 = I * k * cb * rg * s.section.area * pressure_depth_factor(k, s.section.centroid.y(), env_) * w0;
     out.froude_krylov(0) += fk1;
     out.diffraction(0) += options_.surge_added_mass_fraction * fk1;
     // Its moment about G, (r x F)_y = (z_c - z_G) F1: in long waves it turns the

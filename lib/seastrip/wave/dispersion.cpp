@@ -14,6 +14,12 @@ namespace seastrip {
 
 double deep_water_wavenumber(double omega, double g) { return omega * omega / g; }
 
+double pressure_depth_factor(double k, double z, const Environment& env) {
+  if (env.deep_water()) return std::exp(k * z);
+  const double h = env.depth;
+  return std::exp(k * z) * (1.0 + std::exp(-2.0 * k * (z + h))) / (1.0 + std::exp(-2.0 * k * h));
+}
+
 double wavenumber(double omega, const Environment& env) {
   const double k_deep = deep_water_wavenumber(omega, env.g);
   if (env.deep_water() || k_deep == 0.0) return k_deep;

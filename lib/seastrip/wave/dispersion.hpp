@@ -18,6 +18,13 @@ double deep_water_wavenumber(double omega, double g);
 // k h is so large that tanh(k h) == 1 in double precision.
 double wavenumber(double omega, const Environment& env);
 
+// The vertical decay of the incident wave's pressure and potential at depth
+// z <= 0 below the calm surface for wavenumber k: e^{kz} in deep water,
+// cosh k(z + h) / cosh kh in water of depth h (Newman 1977, Marine
+// Hydrodynamics §6.2), written as e^{kz} (1 + e^{-2k(z + h)}) / (1 + e^{-2kh}) so
+// that it cannot overflow at large kh.
+double pressure_depth_factor(double k, double z, const Environment& env);
+
 // Phase speed omega / k [m/s].
 double phase_speed(double omega, const Environment& env);
 
