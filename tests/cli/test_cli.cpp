@@ -19,6 +19,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -776,6 +777,90 @@ TEST(CliExport, UnwritableDirectoryFailsCleanly) {
     fs::permissions(ro, fs::perms::owner_all);
     EXPECT_TRUE(fs::is_empty(ro));
   }
+}
+
+// ------------------------------------------------------------- numerics
+
+// A panel-convergence study from case files alone: the Wigley hull of
+// hulls/wigley-1 (Journee 1992, model 1; curved sections, so the panels
+// matter) on 10 strips at three frequencies, close-fit with 16, 32, 64 and 128
+// panels on the half section (analysis.numerics.panels). Heave added mass and
+// damping converge: each doubling changes them less than the one before, and
+// from 64 to 128 panels by less than 0.5% (0.01-0.05% for a33, 0.05-0.25%
+// for b33, which is smallest at the highest frequency). The JSON's numerics
+// says which panels (and, resolved, which lid) each run used.
+std::string wigley_case(const std::string& numerics) {
+  return "name: wigley-panels\nhull:\n  offsets: " + (hulls / "wigley-1" / "wigley-1.offsets").string() +
+         "\nloading:\n  draft: 0.1875\n  kg: 0.11\n  gyration: {roll: 0.12, pitch: 0.75, yaw: 0.75}\n"
+         "environment: {rho: 1000, g: 9.81}\n"
+         "analysis:\n  method: closefit\n  strips: 10\n  omega: [4, 8, 12]\n  numerics: " +
+         numerics + "\n";
+}
+
+TEST(CliNumerics, PanelConvergenceStudyFromCaseFiles) {
+  TempDir dir;
+  const std::vector<int> panels{16, 32, 64, 128};
+  std::vector<std::vector<double>> a33, b33;  // [run][omega]
+  for (int n : panels) {
+    SCOPED_TRACE(n);
+    const fs::path c = dir.write(fmt::format("panels-{}.yaml", n), wigley_case(fmt::format("{{panels: {}}}", n)));
+    const CliRun r = run({"coefficients", c.string(), "--format", "json"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    const nlohmann::json& numerics = j.at("numerics");
+    EXPECT_EQ(numerics.at("method"), "closefit");
+    EXPECT_EQ(numerics.at("panels").get<int>(), n);
+    EXPECT_EQ(numerics.at("lid_panels").get<int>(), std::max(3, n / 8));  // the default, resolved
+    EXPECT_EQ(numerics.at("strips").get<int>(), 10);
+    EXPECT_EQ(numerics.at("strip_spacing"), "uniform");
+    EXPECT_EQ(numerics.at("irregular_frequency_lid"), true);
+    a33.emplace_back();
+    b33.emplace_back();
+    for (const auto& a : j.at("added_mass")[0]) a33.back().push_back(a[2][2].get<double>());
+    for (const auto& b : j.at("damping")[0]) b33.back().push_back(b[2][2].get<double>());
+    ASSERT_EQ(a33.back().size(), 3u);
+  }
+  for (std::size_t w = 0; w < 3; ++w) {
+    SCOPED_TRACE(w);
+    for (const auto* x : {&a33, &b33}) {
+      const auto& v = *x;
+      const double d1 = std::abs(v[1][w] - v[0][w]), d2 = std::abs(v[2][w] - v[1][w]), d3 = std::abs(v[3][w] - v[2][w]);
+      EXPECT_GT(d1, 0.0);  // the setting reached the solver
+      EXPECT_LT(d2, d1);
+      EXPECT_LT(d3, d2);
+      EXPECT_LT(d3, 5e-3 * std::abs(v[3][w]));
+    }
+  }
+}
+
+// The same numerics in the rao JSON and the report; a bad value fails with
+// the file, line and key before anything runs.
+TEST(CliNumerics, RaoJsonReportAndBadValues) {
+  TempDir dir;
+  const fs::path c =
+      dir.write("case.yaml", wigley_case("{panels: 24, lid_panels: 5, transom: on, encounter_frequency_step: 0.02}"));
+  const CliRun rao = run({"rao", c.string(), "--format", "json"});
+  ASSERT_EQ(rao.exit_code, 0) << describe(rao);
+  const nlohmann::json n = nlohmann::json::parse(rao.out).at("numerics");
+  EXPECT_EQ(n.at("panels").get<int>(), 24);
+  EXPECT_EQ(n.at("lid_panels").get<int>(), 5);
+  EXPECT_EQ(n.at("transom"), "on");
+  EXPECT_EQ(n.at("encounter_frequency_step").get<double>(), 0.02);
+  EXPECT_EQ(n.at("min_encounter_frequency").get<double>(), 0.2);  // a default, as used
+  const fs::path html = dir / "report.html";
+  const CliRun report = run({"report", c.string(), "-o", html.string()});
+  ASSERT_EQ(report.exit_code, 0) << describe(report);
+  const std::string page = slurp(html);
+  EXPECT_TRUE(contains(page, "<h2 id=\"numerics\">Numerics</h2>")) << "no numerics table";
+  EXPECT_TRUE(contains(page, "<tr><td>panels</td><td>24</td></tr>"));
+  EXPECT_TRUE(contains(page, "<tr><td>lid_panels</td><td>5</td></tr>"));
+  EXPECT_TRUE(contains(page, "<tr><td>transom</td><td>on</td></tr>"));
+
+  const fs::path bad = dir.write("bad.yaml", wigley_case("\n    panels: 1"));
+  const CliRun r = run({"coefficients", bad.string(), "--format", "json"});
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(contains(r.err, bad.string() + ":line 14: analysis.numerics.panels: expected 2 to 1000")) << r.err;
 }
 
 }  // namespace

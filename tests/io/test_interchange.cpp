@@ -275,6 +275,33 @@ TEST(NetCdf, OneSpeedIsThePathItself) {
   EXPECT_TRUE(f.ok);
 }
 
+// The run's numerics as global attributes seastrip_numerics_<name>, typed:
+// integers as NC_INT, reals as NC_DOUBLE, words and booleans as text; the
+// database carries them from the run (the box's half-circle strips).
+TEST(NetCdf, NumericsAsGlobalAttributes) {
+  TempDir dir;
+  const HydroDatabase& db = box_run().db;
+  ASSERT_FALSE(db.numerics.empty());
+  EXPECT_EQ(db.numerics.size(), box_run().result.numerics.size());
+  const auto paths = write_netcdf(dir / "box.nc", db);
+  NcFile f(paths.at(0));
+  ASSERT_TRUE(f.ok);
+  EXPECT_EQ(f.text_attribute(NC_GLOBAL, "seastrip_numerics_method"), "halfcircle");
+  EXPECT_EQ(f.text_attribute(NC_GLOBAL, "seastrip_numerics_strip_spacing"), "uniform");
+  EXPECT_EQ(f.text_attribute(NC_GLOBAL, "seastrip_numerics_transom"), "on");  // a box's end is a wetted transom
+  int strips = 0;
+  ASSERT_EQ(nc_get_att_int(f.id, NC_GLOBAL, "seastrip_numerics_strips", &strips), NC_NOERR);
+  EXPECT_EQ(strips, 8);
+  double ca = 0.0, step = 0.0;
+  ASSERT_EQ(nc_get_att_double(f.id, NC_GLOBAL, "seastrip_numerics_heave_added_mass_coefficient", &ca), NC_NOERR);
+  EXPECT_EQ(ca, 1.0);
+  ASSERT_EQ(nc_get_att_double(f.id, NC_GLOBAL, "seastrip_numerics_encounter_frequency_step", &step), NC_NOERR);
+  EXPECT_EQ(step, 0.01);
+  nc_type type = NC_NAT;
+  ASSERT_EQ(nc_inq_atttype(f.id, NC_GLOBAL, "seastrip_numerics_strips", &type), NC_NOERR);
+  EXPECT_EQ(type, NC_INT);
+}
+
 TEST(NetCdf, MissingDirectoryFailsAndLeavesNothing) {
   TempDir dir;
   EXPECT_THROW(write_netcdf(dir / "nowhere" / "box.nc", box_run().db), InputError);

@@ -353,9 +353,10 @@ TEST(Report, SelfContainedPageRendersInChromium) {
   // Body plan, strip layout, coefficients, RAOs, response spectra, two operability
   // polar plots, barge comparison.
   EXPECT_EQ(count_of(x, "svg"), 8);
-  for (const char* section : {"id=\"particulars\"", "id=\"hydrostatics\"", "id=\"natural\"", "id=\"coefficients\"",
-                              "id=\"rao\"", "id=\"spectra\"", "id=\"operability\"", "Cargo design accelerations",
-                              "(2 Hs x 2 Tz)", "id=\"barge\"", "id=\"warnings\"", "closed form"})
+  for (const char* section : {"id=\"particulars\"", "id=\"numerics\"", "id=\"hydrostatics\"", "id=\"natural\"",
+                              "id=\"coefficients\"", "id=\"rao\"", "id=\"spectra\"", "id=\"operability\"",
+                              "Cargo design accelerations", "(2 Hs x 2 Tz)", "id=\"barge\"", "id=\"warnings\"",
+                              "closed form"})
     EXPECT_NE(page.find(section), std::string::npos) << section;
 
   if (!std::filesystem::exists(SEASTRIP_CHROMIUM)) GTEST_SKIP() << SEASTRIP_CHROMIUM << " not installed (scripts/setup.sh installs it)";

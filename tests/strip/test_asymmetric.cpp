@@ -28,7 +28,7 @@ TEST(AsymmetricSections, CouplingsReachTheShipAboutG) {
   const auto model = make_section_model("closefit");
   const Eigen::Vector3d g(1.0, 0.0, 0.5);
   StripTheoryOptions o;
-  o.transom_terms = false;  // a prism's ends are not a transom question here
+  o.transom = TransomTerms::off;  // a prism's ends are not a transom question here
   const StripTheory st(prism(false), *model, env, g, 4.0e4, o);
   // Ten equal sections: one 2D problem, shared by all strips.
   EXPECT_EQ(st.distinct_section_count(), 1u);

@@ -156,7 +156,7 @@ TEST(BoxBarge, ForwardSpeedRelationsOfSalvesenTuckFaltinsen) {
   // diagonal 55 terms gain U^2/omega^2 times the 33 ones.
   const BoxModel box;
   StripTheoryOptions o;
-  o.transom_terms = false;
+  o.transom = TransomTerms::off;
   o.encounter_frequency_step = 0.0;  // the identities are of the formulas: every omega_e solved exactly
   const StripTheory st(box.strips->strips(), box.sections, box.env, box.hydro.centre_of_gravity,
                        box.hydro.displacement_mass, o);

@@ -193,12 +193,16 @@ TEST(CaseFile, OmegaAsAListOrOneValueAndDeepWater) {
 
 TEST(CaseFile, ShippedCaseFilesParse) {
   for (const char* rel : {"hulls/box-100x20x5/box-100x20x5.yaml", "hulls/north-sea-barge/north-sea-barge.yaml",
-                          "hulls/wigley-1/wigley-1.yaml", "hulls/wigley-3/wigley-3.yaml"}) {
+                          "hulls/wigley-1/wigley-1.yaml", "hulls/wigley-1/wigley-1-numerics.yaml",
+                          "hulls/wigley-3/wigley-3.yaml"}) {
     SCOPED_TRACE(rel);
     const CaseFile c = read_case_file(std::filesystem::path(SEASTRIP_SOURCE_DIR) / rel);
     EXPECT_GT(c.loading.draft, 0.0);
     EXPECT_TRUE(std::filesystem::exists(c.hull.mesh.empty() ? c.hull.offsets : c.hull.mesh));
   }
+  const CaseFile numerics =
+      read_case_file(std::filesystem::path(SEASTRIP_SOURCE_DIR) / "hulls/wigley-1/wigley-1-numerics.yaml");
+  EXPECT_EQ(numerics.analysis.numerics.section.close_fit.panels, 64);
   const CaseFile box = read_case_file(std::filesystem::path(SEASTRIP_SOURCE_DIR) / "hulls/box-100x20x5/box-100x20x5.yaml");
   ASSERT_EQ(box.analysis.omega.size(), 96u);
   EXPECT_NEAR(box.analysis.omega.front(), 0.1, 1e-12);
@@ -367,6 +371,167 @@ INSTANTIATE_TEST_SUITE_P(
         // The flow map opened on line 1 is found unterminated on line 2.
         BadCase{"InvalidYaml", "hull: {mesh: a.stl\nloading: [1, 2\n", "line 2", {"not valid YAML"}},
         BadCase{"InvalidYamlIndentation", "hull:\n  mesh: a.stl\n loading: 1\n", "line 3", {"not valid YAML"}}),
+    [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// ---------------------------------------------------- analysis.numerics
+
+TEST(CaseFileNumerics, AbsentGivesTheOptionsDefaults) {
+  const CaseFile c = parse_case(minimal, "case.yaml");
+  const CloseFitOptions& cf = c.analysis.numerics.section.close_fit;
+  EXPECT_EQ(cf.panels, CloseFitOptions{}.panels);
+  EXPECT_EQ(cf.lid_panels, -1);
+  EXPECT_TRUE(cf.suppress_irregular_frequencies);
+  const StripTheoryOptions& st = c.analysis.numerics.strip_theory;
+  EXPECT_EQ(st.transom, TransomTerms::automatic);
+  EXPECT_EQ(st.encounter_frequency_step, StripTheoryOptions{}.encounter_frequency_step);
+  EXPECT_EQ(st.min_encounter_frequency, StripTheoryOptions{}.min_encounter_frequency);
+}
+
+TEST(CaseFileNumerics, EveryCloseFitAndStripTheoryKey) {
+  const std::string yaml = std::string(minimal) + R"(analysis:
+  method: closefit
+  numerics:
+    panels: 64
+    lid_panels: 6
+    irregular_frequency_lid: false
+    corner_angle_deg: 35
+    curvature_correction: false
+    use_symmetry: false
+    min_encounter_frequency: 0.3
+    transom: off
+    transom_area_fraction: 0.05
+    surge_added_mass_fraction: 0.08
+    encounter_frequency_step: 0.02
+)";
+  const CaseFile c = parse_case(yaml, "case.yaml");
+  const CloseFitOptions& cf = c.analysis.numerics.section.close_fit;
+  EXPECT_EQ(cf.panels, 64);
+  EXPECT_EQ(cf.lid_panels, 6);
+  EXPECT_FALSE(cf.suppress_irregular_frequencies);
+  EXPECT_EQ(cf.corner_angle_deg, 35.0);
+  EXPECT_FALSE(cf.curvature_correction);
+  EXPECT_FALSE(cf.use_symmetry);
+  const StripTheoryOptions& st = c.analysis.numerics.strip_theory;
+  EXPECT_EQ(st.min_encounter_frequency, 0.3);
+  EXPECT_EQ(st.transom, TransomTerms::off);
+  EXPECT_EQ(st.transom_area_fraction, 0.05);
+  EXPECT_EQ(st.surge_added_mass_fraction, 0.08);
+  EXPECT_EQ(st.encounter_frequency_step, 0.02);
+  const auto transom = [](const char* value) {
+    return parse_case(std::string(minimal) + "analysis:\n  numerics: {transom: " + value + "}\n", "case.yaml")
+        .analysis.numerics.strip_theory.transom;
+  };
+  EXPECT_EQ(transom("on"), TransomTerms::on);
+  EXPECT_EQ(transom("auto"), TransomTerms::automatic);
+  const CaseFile lid = parse_case(std::string(minimal) + "analysis:\n  numerics: {lid_panels: auto}\n", "case.yaml");
+  EXPECT_EQ(lid.analysis.numerics.section.close_fit.lid_panels, -1);
+}
+
+TEST(CaseFileNumerics, LewisAndHalfCircleKeys) {
+  const CaseFile l = parse_case(std::string(minimal) + R"(analysis:
+  method: lewis
+  numerics: {multipole_tolerance: 1e-6, min_multipoles: 10, max_multipoles: 60, multipole_step: 4,
+             multipole_extrapolation: false, transom: on}
+)",
+                                "case.yaml");
+  const UrsellTasaiOptions& ut = l.analysis.numerics.section.lewis;
+  EXPECT_EQ(ut.tolerance, 1e-6);
+  EXPECT_EQ(ut.min_multipoles, 10);
+  EXPECT_EQ(ut.max_multipoles, 60);
+  EXPECT_EQ(ut.step, 4);
+  EXPECT_FALSE(ut.extrapolate);
+  EXPECT_EQ(l.analysis.numerics.strip_theory.transom, TransomTerms::on);
+  const CaseFile h = parse_case(
+      std::string(minimal) + "analysis:\n  method: halfcircle\n  numerics: {heave_added_mass_coefficient: 1.2}\n",
+      "case.yaml");
+  EXPECT_EQ(h.analysis.numerics.section.half_circle.added_mass_coefficient, 1.2);
+}
+
+// Bad numerics, each on line 6 of the case, below `numerics:` on line 5: the
+// key, what is allowed, and the value.
+std::string numerics_case(const char* method, const char* entries) {
+  return fmt::format("hull: {{mesh: a.stl}}\nloading: {{draft: 1, kg: 1}}\nanalysis:\n  method: {}\n  numerics:\n{}",
+                     method, entries);
+}
+
+class CaseFileNumericsErrors : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CaseFileNumericsErrors, NameFileLineAndField) {
+  const BadCase& c = GetParam();
+  const InputError e = expect_input_error([&] { parse_case(c.yaml, "cases/bad.yaml"); });
+  EXPECT_EQ(e.source(), "cases/bad.yaml");
+  EXPECT_EQ(e.location(), c.location) << e.what();
+  for (const char* w : c.words) EXPECT_TRUE(contains(e.message(), w)) << "'" << w << "' not in: " << e.what();
+}
+
+const std::string closefit_panels_too_few = numerics_case("closefit", "    panels: 1\n");
+const std::string closefit_panels_fraction = numerics_case("closefit", "    panels: 2.5\n");
+const std::string closefit_panels_word = numerics_case("closefit", "    panels: many\n");
+const std::string closefit_lid_zero = numerics_case("closefit", "    lid_panels: 0\n");
+const std::string closefit_lid_word = numerics_case("closefit", "    lid_panels: some\n");
+const std::string closefit_lid_not_bool = numerics_case("closefit", "    irregular_frequency_lid: yes\n");
+const std::string closefit_corner = numerics_case("closefit", "    corner_angle_deg: 180\n");
+const std::string closefit_curvature = numerics_case("closefit", "    curvature_correction: 1\n");
+const std::string closefit_lewis_key = numerics_case("closefit", "    max_multipoles: 40\n");
+const std::string lewis_panels = numerics_case("lewis", "    panels: 64\n");
+const std::string lewis_tolerance = numerics_case("lewis", "    multipole_tolerance: 0\n");
+const std::string lewis_max_below_min = numerics_case("lewis", "    min_multipoles: 20\n    max_multipoles: 10\n");
+const std::string lewis_max_too_many = numerics_case("lewis", "    max_multipoles: 80\n");
+const std::string lewis_step = numerics_case("lewis", "    multipole_step: 0\n");
+const std::string halfcircle_ca = numerics_case("halfcircle", "    heave_added_mass_coefficient: -1\n");
+const std::string strip_min_frequency = numerics_case("lewis", "    min_encounter_frequency: 0\n");
+const std::string strip_transom = numerics_case("closefit", "    transom: maybe\n");
+const std::string strip_transom_fraction = numerics_case("closefit", "    transom_area_fraction: 1\n");
+const std::string strip_surge = numerics_case("halfcircle", "    surge_added_mass_fraction: -0.1\n");
+const std::string strip_step = numerics_case("closefit", "    encounter_frequency_step: 0.5\n");
+const std::string numerics_unknown = numerics_case("closefit", "    pannels: 64\n");
+const std::string numerics_not_a_map = "hull: {mesh: a.stl}\nloading: {draft: 1, kg: 1}\nanalysis:\n  numerics: 64\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CaseFileNumericsErrors,
+    ::testing::Values(
+        BadCase{"PanelsTooFew", closefit_panels_too_few.c_str(), "line 6",
+                {"analysis.numerics.panels", "2 to 1000", "got 1"}},
+        BadCase{"PanelsNotWhole", closefit_panels_fraction.c_str(), "line 6",
+                {"analysis.numerics.panels", "whole number", "'2.5'"}},
+        BadCase{"PanelsNotANumber", closefit_panels_word.c_str(), "line 6",
+                {"analysis.numerics.panels", "expected a number", "'many'"}},
+        BadCase{"LidPanelsZero", closefit_lid_zero.c_str(), "line 6",
+                {"analysis.numerics.lid_panels", "auto or a whole number >= 1", "irregular_frequency_lid: false"}},
+        BadCase{"LidPanelsWord", closefit_lid_word.c_str(), "line 6",
+                {"analysis.numerics.lid_panels", "'some'"}},
+        BadCase{"LidNotTrueOrFalse", closefit_lid_not_bool.c_str(), "line 6",
+                {"analysis.numerics.irregular_frequency_lid", "true or false", "'yes'"}},
+        BadCase{"CornerAngle", closefit_corner.c_str(), "line 6",
+                {"analysis.numerics.corner_angle_deg", "between 0 and 180", "got 180"}},
+        BadCase{"CurvatureNotBool", closefit_curvature.c_str(), "line 6",
+                {"analysis.numerics.curvature_correction", "true or false", "'1'"}},
+        BadCase{"LewisKeyForCloseFit", closefit_lewis_key.c_str(), "line 6",
+                {"analysis.numerics.max_multipoles", "lewis method", "analysis.method is closefit"}},
+        BadCase{"CloseFitKeyForLewis", lewis_panels.c_str(), "line 6",
+                {"analysis.numerics.panels", "closefit method", "analysis.method is lewis"}},
+        BadCase{"MultipoleTolerance", lewis_tolerance.c_str(), "line 6",
+                {"analysis.numerics.multipole_tolerance", "between 0 and 1", "got 0"}},
+        BadCase{"MaxMultipolesBelowMin", lewis_max_below_min.c_str(), "line 7",
+                {"analysis.numerics.max_multipoles", "at least min_multipoles = 20", "got 10"}},
+        BadCase{"MaxMultipolesTooMany", lewis_max_too_many.c_str(), "line 6",
+                {"analysis.numerics.max_multipoles", "at most 70", "got 80"}},
+        BadCase{"MultipoleStep", lewis_step.c_str(), "line 6", {"analysis.numerics.multipole_step", "at least 1", "got 0"}},
+        BadCase{"HalfCircleCoefficient", halfcircle_ca.c_str(), "line 6",
+                {"analysis.numerics.heave_added_mass_coefficient", "C_A > 0", "got -1"}},
+        BadCase{"MinEncounterFrequencyZero", strip_min_frequency.c_str(), "line 6",
+                {"analysis.numerics.min_encounter_frequency", "sqrt(g/L) > 0", "got 0"}},
+        BadCase{"TransomUnknown", strip_transom.c_str(), "line 6",
+                {"analysis.numerics.transom", "auto, on, off", "'maybe'"}},
+        BadCase{"TransomFraction", strip_transom_fraction.c_str(), "line 6",
+                {"analysis.numerics.transom_area_fraction", "0 <= f < 1", "got 1"}},
+        BadCase{"SurgeFraction", strip_surge.c_str(), "line 6",
+                {"analysis.numerics.surge_added_mass_fraction", "0 <= f <= 1", "got -0.1"}},
+        BadCase{"EncounterStep", strip_step.c_str(), "line 6",
+                {"analysis.numerics.encounter_frequency_step", "0 <= s <= 0.1", "got 0.5"}},
+        BadCase{"UnknownKey", numerics_unknown.c_str(), "line 6",
+                {"analysis.numerics.pannels", "unknown key 'pannels'", "panels, lid_panels", "encounter_frequency_step"}},
+        BadCase{"NotAMapping", numerics_not_a_map.c_str(), "line 4", {"analysis.numerics", "mapping"}}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(CaseFile, EmptyFileIsAnInputError) {

@@ -17,4 +17,10 @@ InputError::InputError(std::string source, std::string location, std::string mes
       location_(std::move(location)),
       message_(std::move(message)) {}
 
+OptionError::OptionError(std::string options, std::string field, std::string constraint)
+    : Error(options + "::" + field + ": " + constraint),
+      options_(std::move(options)),
+      field_(std::move(field)),
+      constraint_(std::move(constraint)) {}
+
 }  // namespace seastrip

@@ -31,6 +31,24 @@ class InputError : public Error {
   std::string message_;
 };
 
+// A value of an options struct outside its range, from the struct's
+// validate(): names the struct, the field and the broken constraint (with the
+// value), e.g. "CloseFitOptions::panels: expected at least 2, got 1". A reader
+// that filled the struct from a file maps field() back to its key and line.
+class OptionError : public Error {
+ public:
+  OptionError(std::string options, std::string field, std::string constraint);
+
+  const std::string& options() const noexcept { return options_; }
+  const std::string& field() const noexcept { return field_; }
+  const std::string& constraint() const noexcept { return constraint_; }
+
+ private:
+  std::string options_;
+  std::string field_;
+  std::string constraint_;
+};
+
 // A geometric problem of the hull itself (open below the waterline, empty,
 // draft above the deck...). The message says where.
 class GeometryError : public Error {

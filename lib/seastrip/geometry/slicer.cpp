@@ -250,8 +250,12 @@ std::vector<WettedContour> MeshSlicer::cut_loops(double x) const {
   return chain(segments);
 }
 
+void StripLayout::validate() const {
+  if (count < 1) throw OptionError("StripLayout", "count", fmt::format("expected at least 1 strip, got {}", count));
+}
+
 std::vector<Strip> MeshSlicer::strips(const StripLayout& layout) const {
-  if (layout.count < 1) throw Error(fmt::format("the number of strips must be at least 1, got {}", layout.count));
+  layout.validate();
   if (!(extent_.length() > 0.0)) throw GeometryError("no part of the hull is below the waterline");
   const int n = layout.count;
   std::vector<double> bounds(static_cast<std::size_t>(n) + 1);

@@ -17,8 +17,11 @@ enum class StripSpacing {
 };
 
 struct StripLayout {
-  int count = 40;
+  int count = 40;  // at least 1
   StripSpacing spacing = StripSpacing::uniform;
+
+  // Throws OptionError unless count >= 1.
+  void validate() const;
 };
 
 // The x-range of the hull below the waterline, [x_aft, x_fore].

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "seastrip/core/environment.hpp"
+#include "seastrip/core/numerics.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 #include "seastrip/section/section_model.hpp"
 
@@ -79,6 +80,8 @@ struct HydroDatabase {
   std::optional<SectionalTable> sectional;
 
   std::vector<std::string> warnings;
+  // The numerical settings of the run as used (SeakeepingResult::numerics).
+  NumericSettings numerics;
 
   // Index of speed U == 0, or nullopt.
   std::optional<std::size_t> zero_speed() const;

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 #include <system_error>
+#include <variant>
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/io/staged_files.hpp"
@@ -173,6 +174,20 @@ void write_one(const fs::path& tmp, const fs::path& target, const HydroDatabase&
   f.check(nc_put_att_double(f.id(), NC_GLOBAL, "seastrip_reference_point_xyz", NC_DOUBLE, 3, g_xyz), "attribute");
   const int strips = static_cast<int>(db.strip_count);
   f.check(nc_put_att_int(f.id(), NC_GLOBAL, "seastrip_strips", NC_INT, 1, &strips), "attribute");
+  // The run's numerical settings, one attribute each, typed (netCDF has no
+  // boolean: true and false as text).
+  for (const NumericSetting& setting : db.numerics) {
+    const std::string name = "seastrip_numerics_" + setting.name;
+    if (const bool* b = std::get_if<bool>(&setting.value)) {
+      f.text(NC_GLOBAL, name.c_str(), *b ? "true" : "false");
+    } else if (const int* i = std::get_if<int>(&setting.value)) {
+      f.check(nc_put_att_int(f.id(), NC_GLOBAL, name.c_str(), NC_INT, 1, i), "attribute");
+    } else if (const double* d = std::get_if<double>(&setting.value)) {
+      f.check(nc_put_att_double(f.id(), NC_GLOBAL, name.c_str(), NC_DOUBLE, 1, d), "attribute");
+    } else {
+      f.text(NC_GLOBAL, name.c_str(), std::get<std::string>(setting.value));
+    }
+  }
   f.end_definitions();
 
   f.put(v_omega, db.omega);

@@ -59,9 +59,12 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const SectionModel& m
     throw Error("a seakeeping run needs at least one frequency, heading and speed");
   const Hydrostatics& h = in.hydrostatics;
   const Eigen::Vector3d cog = h.centre_of_gravity;
-  const StripTheory strips(in.strips, model, in.environment, cog, h.displacement_mass);
+  const StripTheory strips(in.strips, model, in.environment, cog, h.displacement_mass, in.strip_theory);
 
   SeakeepingResult out;
+  out.numerics = {{"method", std::string(model.name())}, {"strips", static_cast<int>(in.strips.size())}};
+  for (auto& s : model.settings()) out.numerics.push_back(std::move(s));
+  for (auto& s : strips.settings()) out.numerics.push_back(std::move(s));
   out.mass = rigid_body_mass_matrix(h.mass, in.gyration);
   out.stiffness = h.stiffness;
   if (in.gyration.roll <= 0.0 || in.gyration.pitch <= 0.0 || in.gyration.yaw <= 0.0)

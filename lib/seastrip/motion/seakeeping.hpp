@@ -26,6 +26,7 @@ struct SeakeepingInput {
   RollDampingOptions roll_damping;      // linear extra and viscous roll damping
   LinearisationOptions linearisation;
   std::vector<Eigen::Vector3d> points;  // body frame
+  StripTheoryOptions strip_theory;      // encounter-frequency floor and grid, transom, surge
 };
 
 // The responses of a point P fixed on the ship, per unit wave amplitude.
@@ -66,6 +67,9 @@ struct SeakeepingResult {
   std::vector<std::string> viscous_warnings;  // validity of the viscous roll damping (also in `warnings`)
   std::vector<std::vector<std::vector<std::vector<PointResponse>>>> points;  // [...][point]
   std::vector<std::string> warnings;
+  // How it was computed: method, strips, the section model's settings and
+  // strip theory's, as used (core/numerics.hpp).
+  NumericSettings numerics;
 };
 
 // Told (done, total) as the run goes, in units of solved (speed, frequency)

@@ -1,6 +1,7 @@
 #include "seastrip/presentation/json.hpp"
 
 #include <numbers>
+#include <variant>
 
 #include "seastrip/core/dof.hpp"
 
@@ -112,8 +113,15 @@ nlohmann::json mode_json(const NaturalMode& m) {
 
 }  // namespace
 
+nlohmann::json numerics_json(const NumericSettings& numerics) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const NumericSetting& s : numerics) std::visit([&](const auto& v) { j[s.name] = v; }, s.value);
+  return j;
+}
+
 nlohmann::json coefficients_json(const PreparedCase& pc, const SeakeepingResult& r) {
   nlohmann::json j = common_axes(pc);
+  j["numerics"] = numerics_json(r.numerics);
   j["mass"] = matrix_to_json(r.mass);
   j["stiffness"] = matrix_to_json(r.stiffness);
   j["extra_damping"] = matrix_to_json(r.extra_damping);
@@ -176,6 +184,7 @@ nlohmann::json roll_linearisation_json(const RollLinearisation& l) {
 
 nlohmann::json rao_json(const PreparedCase& pc, const SeakeepingResult& r) {
   nlohmann::json j = common_axes(pc);
+  j["numerics"] = numerics_json(r.numerics);
   nlohmann::json amp = nlohmann::json::array(), ph = nlohmann::json::array(), we = nlohmann::json::array();
   for (std::size_t s = 0; s < r.motion.size(); ++s) {
     nlohmann::json as = nlohmann::json::array(), ps = nlohmann::json::array(), ws = nlohmann::json::array();

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "seastrip/core/numerics.hpp"
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/geometry/section.hpp"
 #include "seastrip/workflow/prepared_case.hpp"
@@ -46,11 +47,16 @@ SeakeepingInput seakeeping_input(const workflow::PreparedCase& pc);
 // irregular sea): iterations, convergence, the damping and its components.
 nlohmann::json roll_linearisation_json(const RollLinearisation& l);
 
+// The numerical settings of a run as an object {name: value}: method, strips,
+// strip_spacing, the section method's settings and strip theory's, as used
+// (the case file's analysis.numerics keys; core/numerics.hpp).
+nlohmann::json numerics_json(const NumericSettings& numerics);
+
 // `seastrip coefficients`: omega, speeds, headings_deg, mass, stiffness,
-// added_mass and damping [speed][omega][6][6], excitation_re/_im [speed][heading][omega][6].
+// added_mass and damping [speed][omega][6][6], excitation_re/_im [speed][heading][omega][6], numerics.
 nlohmann::json coefficients_json(const workflow::PreparedCase& pc, const SeakeepingResult& r);
 // `seastrip rao`: omega, speeds, headings_deg, dofs, amplitude and phase
-// [speed][heading][omega][6], natural_modes, points.
+// [speed][heading][omega][6], natural_modes, points, numerics.
 nlohmann::json rao_json(const workflow::PreparedCase& pc, const SeakeepingResult& r);
 
 }  // namespace seastrip::presentation

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <numbers>
+#include <type_traits>
+#include <variant>
 
 #include "seastrip/core/dof.hpp"
 #include "seastrip/presentation/text_table.hpp"
@@ -219,6 +221,21 @@ TextTable hydrostatics_table(const PreparedCase& pc) {
   return t;
 }
 
+TextTable numerics_table(const NumericSettings& numerics) {
+  TextTable t({"setting", "value"});
+  for (const NumericSetting& s : numerics) {
+    // Shortest round-trip form, as the JSON has it.
+    const std::string value = std::visit(
+        [](const auto& v) -> std::string {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) return v ? "true" : "false";
+          else return fmt::format("{}", v);
+        },
+        s.value);
+    t.add_row({s.name, value});
+  }
+  return t;
+}
+
 TextTable natural_modes_table(const SeakeepingResult& r) {
   TextTable t({"mode", "natural period [s]", "omega_n [rad/s]", "added / own inertia", "damping ratio"});
   auto row = [&](const char* name, const NaturalMode& m, double own) {
@@ -290,6 +307,8 @@ std::string report_html(const ReportInput& r) {
   if (r.barge || !r.barge_note.empty()) html += "<a href=\"#barge\">barge comparison</a>";
   html += "<a href=\"#warnings\">warnings</a></nav>\n";
   html += particulars(r);
+  const TextTable numerics = numerics_table(r.result.numerics);
+  html += "<h2 id=\"numerics\">Numerics</h2>\n" + table(numerics.header(), numerics.rows());
   html += hydrostatics(r);
   html += "<h2 id=\"geometry\">Body plan and strip layout</h2>\n";
   html += figure(body_plan_svg(r.body_plan, name + ": body plan"),

@@ -49,6 +49,9 @@ std::string report_html(const ReportInput& report);
 // periods and damping ratios of heave, roll and pitch.
 TextTable hydrostatics_table(const workflow::PreparedCase& prepared);
 TextTable natural_modes_table(const SeakeepingResult& result);
+// The numerical settings a result was computed with (SeakeepingResult::numerics),
+// one row each under its case-file name; booleans as true/false.
+TextTable numerics_table(const NumericSettings& numerics);
 // What hydrostatics_table counts as zero for a length, a stiffness.
 double negligible_length(const workflow::PreparedCase& prepared);
 double negligible_stiffness(const workflow::PreparedCase& prepared);

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -273,7 +274,7 @@ struct BodyWaveTerms {
 
 CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& options) {
   if (section.empty()) throw Error("close-fit: the section is empty (nothing below the waterline)");
-  if (options.panels < 2) throw Error("close-fit: at least 2 panels on the half section are needed");
+  options.validate();
   symmetric_section_ = section.mirror_symmetric;
   mirrored_ = section.mirror_symmetric && options.use_symmetry;
   const std::vector<PanelledPiece> pieces = panelled_pieces(section, options, mirrored_);
@@ -307,7 +308,7 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
   // Interior lids (close_fit.hpp), one per surface-piercing piece, on its waterline
   // chord: from the centreplane to the waterline point for a half piece (its mirror
   // completes it), between the two waterline points for a full one.
-  const int lid_half = options.lid_panels >= 0 ? options.lid_panels : std::max(3, options.panels / 8);
+  const int lid_half = options.lid_panels_used();
   if (options.suppress_irregular_frequencies && lid_half > 0) {
     for (const PieceRange& r : ranges) {
       if (r.end != PieceEnd::surface) continue;
@@ -463,7 +464,29 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
   }
 }
 
-CloseFit::CloseFit(CloseFitOptions options) : options_(options) {}
+void CloseFitOptions::validate() const {
+  auto fail = [](const char* field, std::string constraint) {
+    throw OptionError("CloseFitOptions", field, std::move(constraint));
+  };
+  if (panels < 2 || panels > 1000) fail("panels", fmt::format("expected 2 to 1000 panels on the half section, got {}", panels));
+  if (lid_panels < -1 || lid_panels > 1000)
+    fail("lid_panels", fmt::format("expected 0 to 1000 panels on the half lid, or -1 for max(3, N/8), got {}", lid_panels));
+  // At 0 every vertex would count as a corner (no curvature correction
+  // anywhere), at 180 none would (the correction across real corners).
+  if (!(corner_angle_deg > 0.0 && corner_angle_deg < 180.0))
+    fail("corner_angle_deg", fmt::format("expected an angle between 0 and 180 deg (exclusive), got {}", corner_angle_deg));
+}
+
+CloseFit::CloseFit(CloseFitOptions options) : options_(options) { options_.validate(); }
+
+NumericSettings CloseFit::settings() const {
+  return {{"panels", options_.panels},
+          {"lid_panels", options_.lid_panels_used()},
+          {"irregular_frequency_lid", options_.suppress_irregular_frequencies},
+          {"corner_angle_deg", options_.corner_angle_deg},
+          {"curvature_correction", options_.curvature_correction},
+          {"use_symmetry", options_.use_symmetry}};
+}
 
 std::shared_ptr<const CloseFitSection> CloseFit::prepare(const Section& section) const {
   return std::make_shared<const CloseFitSection>(section, options_);

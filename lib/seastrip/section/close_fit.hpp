@@ -47,6 +47,7 @@
 // point) and two complex LU factorisations remain.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <complex>
 #include <memory>
@@ -58,14 +59,22 @@
 namespace seastrip {
 
 struct CloseFitOptions {
-  int panels = 32;        // N: panels on the port half
-  int lid_panels = -1;    // interior-lid panels on the half waterplane; -1: max(3, N/8)
+  int panels = 32;        // N: panels on the port half, 2 ... 1000
+  int lid_panels = -1;    // interior-lid panels on the half waterplane, >= 0; -1: max(3, N/8)
   bool suppress_irregular_frequencies = true;  // false: no lid (for tests and comparison)
-  double corner_angle_deg = 20.0;  // contour vertices turning more than this are kept as panel ends
+  double corner_angle_deg = 20.0;  // contour vertices turning more than this are kept as panel ends; 0 < . < 180
   bool curvature_correction = true;  // self-influence of the arc a flat panel stands for (close_fit.cpp)
   // false: solve a mirror-symmetric section in full too (on the mirrored panels of
   // its port side, so the two solvers see the same discretisation): for checks.
   bool use_symmetry = true;
+
+  // Lid panels on a half waterline chord as used: lid_panels, or for -1
+  // max(3, N/8), the lid about an eighth as fine as the hull.
+  int lid_panels_used() const noexcept { return lid_panels >= 0 ? lid_panels : std::max(3, panels / 8); }
+  // Throws OptionError naming the field for a value outside the ranges above.
+  // The upper bound on N keeps the dense influence matrices (2N x 2N complex
+  // for a full piece, factorised per frequency) to tens of megabytes.
+  void validate() const;
 };
 // Panel counts: N on a piece from the centreplane (the port half of a contour
 // through y = 0), 2N on a piece in full (a demihull, a loop off the centreplane,
@@ -180,6 +189,9 @@ class CloseFit final : public SectionModel {
   SectionCoefficients infinite_frequency(const CloseFitSection& panels, const Environment& env) const;
 
   const CloseFitOptions& options() const noexcept { return options_; }
+  // panels, lid_panels (as used), irregular_frequency_lid, corner_angle_deg,
+  // curvature_correction, use_symmetry.
+  NumericSettings settings() const override;
 
  private:
   CloseFitOptions options_;

@@ -80,10 +80,16 @@ void check(double breadth, double draft) {
 
 }  // namespace
 
-HalfCircleSectionModel::HalfCircleSectionModel(HalfCircleOptions options) : options_(options) {
-  if (!(options_.added_mass_coefficient > 0.0))
-    throw Error(fmt::format("half-circle method: added-mass coefficient C_A must be > 0, got {}",
-                            options_.added_mass_coefficient));
+void HalfCircleOptions::validate() const {
+  if (!(added_mass_coefficient > 0.0 && std::isfinite(added_mass_coefficient)))
+    throw OptionError("HalfCircleOptions", "added_mass_coefficient",
+                      fmt::format("expected a finite C_A > 0, got {}", added_mass_coefficient));
+}
+
+HalfCircleSectionModel::HalfCircleSectionModel(HalfCircleOptions options) : options_(options) { options_.validate(); }
+
+NumericSettings HalfCircleSectionModel::settings() const {
+  return {{"heave_added_mass_coefficient", options_.added_mass_coefficient}};
 }
 
 SectionCoefficients HalfCircleSectionModel::infinite_frequency(double breadth, const Environment& env) const {

@@ -43,12 +43,17 @@ struct HalfCircleOptions {
   // C_A of eq. 3.35 (DNV-RP-H103 Table A-1, rectangle, for the strip's B/T),
   // multiplying the heave added mass. 1: the plain half circle of eq. 3.32.
   double added_mass_coefficient = 1.0;
+
+  // Throws OptionError unless added_mass_coefficient > 0.
+  void validate() const;
 };
 
 class HalfCircleSectionModel final : public SectionModel {
  public:
   explicit HalfCircleSectionModel(HalfCircleOptions options = {});
   std::string_view name() const override { return "halfcircle"; }
+  // heave_added_mass_coefficient.
+  NumericSettings settings() const override;
   // Uses the section's waterline breadth and draft only. Throws Error for a
   // section without breadth or draft.
   std::unique_ptr<SectionSolution> solve(const Section& section, double omega,

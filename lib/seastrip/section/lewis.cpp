@@ -611,8 +611,34 @@ SectionCoefficients lewis_infinite_frequency(const LewisForm& f, const Environme
   return c;
 }
 
+void UrsellTasaiOptions::validate() const {
+  auto fail = [](const char* field, std::string constraint) {
+    throw OptionError("UrsellTasaiOptions", field, std::move(constraint));
+  };
+  if (!(tolerance > 0.0 && tolerance < 1.0))
+    fail("tolerance", fmt::format("expected a relative change between 0 and 1 (exclusive), got {}", tolerance));
+  // The Richardson step takes M and M/2 multipoles: at least 2.
+  if (min_multipoles < 2) fail("min_multipoles", fmt::format("expected at least 2, got {}", min_multipoles));
+  if (max_multipoles > 70)
+    fail("max_multipoles", fmt::format("expected at most 70 (the 160 contour nodes resolve harmonics up to 2M + 4), got {}",
+                                       max_multipoles));
+  if (max_multipoles < min_multipoles)
+    fail("max_multipoles",
+         fmt::format("expected at least min_multipoles = {}, got {}", min_multipoles, max_multipoles));
+  if (step < 1) fail("step", fmt::format("expected at least 1 multipole per step, got {}", step));
+}
+
+NumericSettings LewisSectionModel::settings() const {
+  return {{"multipole_tolerance", options_.tolerance},
+          {"min_multipoles", options_.min_multipoles},
+          {"max_multipoles", options_.max_multipoles},
+          {"multipole_step", options_.step},
+          {"multipole_extrapolation", options_.extrapolate}};
+}
+
 LewisRadiation solve_ursell_tasai(const LewisForm& form, double omega, const Environment& env,
                                   const UrsellTasaiOptions& options) {
+  options.validate();
   return solve_state(form, omega, env, options).radiation;
 }
 

@@ -103,6 +103,10 @@ struct UrsellTasaiOptions {
   int max_multipoles = 70;  // at most 70: 160 nodes resolve the harmonics up to 2M + 4
   int step = 2;
   bool extrapolate = true;  // false: plain truncated series (for convergence studies)
+
+  // Throws OptionError naming the field unless tolerance > 0,
+  // 2 <= min_multipoles <= max_multipoles <= 70 and step >= 1.
+  void validate() const;
 };
 
 // The solved radiation problem of one Lewis form at one frequency.
@@ -126,8 +130,10 @@ LewisRadiation solve_ursell_tasai(const LewisForm& form, double omega, const Env
 // the STF form from the radiation potentials on the contour (lewis.cpp).
 class LewisSectionModel final : public SectionModel {
  public:
-  explicit LewisSectionModel(UrsellTasaiOptions options = {}) : options_(options) {}
+  explicit LewisSectionModel(UrsellTasaiOptions options = {}) : options_(options) { options_.validate(); }
   std::string_view name() const override { return "lewis"; }
+  // multipole_tolerance, min_multipoles, max_multipoles, multipole_step, multipole_extrapolation.
+  NumericSettings settings() const override;
   std::unique_ptr<SectionSolution> solve(const Section& section, double omega,
                                          const Environment& env) const override;
   SectionCoefficients infinite_frequency(const Section& section, const Environment& env) const override;

@@ -21,6 +21,7 @@
 
 #include "seastrip/core/environment.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/numerics.hpp"
 #include "seastrip/geometry/section.hpp"
 
 namespace seastrip {
@@ -115,10 +116,14 @@ class SectionModel {
   virtual std::unique_ptr<PreparedSection> prepare_section(const Section& section) const;
   // Infinite-frequency added masses (a22, a33, a44, a24; b = 0), where the method has them.
   virtual SectionCoefficients infinite_frequency(const Section& section, const Environment& env) const = 0;
+  // The method's numerical settings as it uses them (defaults resolved), under
+  // their case-file names (core/numerics.hpp), for the record of a result.
+  virtual NumericSettings settings() const = 0;
 };
 
 // The section method of a run (`analysis.method`): "halfcircle", "lewis" or
 // "closefit", each with its default options. Throws Error for another name.
+// (section_options.hpp has the same with options.)
 std::unique_ptr<SectionModel> make_section_model(std::string_view method);
 
 }  // namespace seastrip

@@ -5,6 +5,7 @@
 #include "seastrip/section/half_circle.hpp"
 #include "seastrip/section/lewis.hpp"
 #include "seastrip/section/section_model.hpp"
+#include "seastrip/section/section_options.hpp"
 
 namespace seastrip {
 namespace {
@@ -28,9 +29,13 @@ std::unique_ptr<PreparedSection> SectionModel::prepare_section(const Section& se
 }
 
 std::unique_ptr<SectionModel> make_section_model(std::string_view method) {
-  if (method == "halfcircle") return std::make_unique<HalfCircleSectionModel>();
-  if (method == "lewis") return std::make_unique<LewisSectionModel>();
-  if (method == "closefit") return std::make_unique<CloseFit>();
+  return make_section_model(method, SectionModelOptions{});
+}
+
+std::unique_ptr<SectionModel> make_section_model(std::string_view method, const SectionModelOptions& options) {
+  if (method == "halfcircle") return std::make_unique<HalfCircleSectionModel>(options.half_circle);
+  if (method == "lewis") return std::make_unique<LewisSectionModel>(options.lewis);
+  if (method == "closefit") return std::make_unique<CloseFit>(options.close_fit);
   throw Error(fmt::format("unknown section method '{}': expected halfcircle, lewis or closefit", method));
 }
 

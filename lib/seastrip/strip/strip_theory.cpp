@@ -184,10 +184,32 @@ bool same_contours(const Section& a, const Section& b) {
 
 }  // namespace
 
+void StripTheoryOptions::validate() const {
+  auto fail = [](const char* field, std::string constraint) {
+    throw OptionError("StripTheoryOptions", field, std::move(constraint));
+  };
+  // Zero would let the sections be solved at omega_e = 0, where the 2D
+  // coefficients diverge.
+  if (!(min_encounter_frequency > 0.0 && std::isfinite(min_encounter_frequency)))
+    fail("min_encounter_frequency",
+         fmt::format("expected a finite fraction of sqrt(g/L) > 0, got {}", min_encounter_frequency));
+  if (!(transom_area_fraction >= 0.0 && transom_area_fraction < 1.0))
+    fail("transom_area_fraction",
+         fmt::format("expected a fraction of the largest sectional area, 0 <= f < 1, got {}", transom_area_fraction));
+  if (!(surge_added_mass_fraction >= 0.0 && surge_added_mass_fraction <= 1.0))
+    fail("surge_added_mass_fraction",
+         fmt::format("expected a fraction of the displaced mass, 0 <= f <= 1, got {}", surge_added_mass_fraction));
+  if (!(encounter_frequency_step >= 0.0 && encounter_frequency_step <= 0.1))
+    fail("encounter_frequency_step",
+         fmt::format("expected a relative step 0 <= s <= 0.1 (0: every encounter frequency solved exactly), got {}",
+                     encounter_frequency_step));
+}
+
 StripTheory::StripTheory(std::vector<Strip> strips, const SectionModel& model, Environment env,
                          Eigen::Vector3d centre_of_gravity, double displaced_mass, StripTheoryOptions options)
     : strips_(std::move(strips)), model_(model), env_(env), cog_(centre_of_gravity), displaced_mass_(displaced_mass),
       options_(options) {
+  options_.validate();
   if (strips_.empty()) throw Error("strip theory needs at least one strip");
   std::sort(strips_.begin(), strips_.end(), [](const Strip& a, const Strip& b) { return a.x < b.x; });
   double max_area = 0.0;
@@ -226,7 +248,17 @@ StripTheory::StripTheory(std::vector<Strip> strips, const SectionModel& model, E
     const Strip& s1 = strips_[1];
     aft_area -= (s1.section.area - s0.section.area) / (s1.x - s0.x) * (s0.x - x_aft_);
   }
-  if (options_.transom_terms && aft_area > options_.transom_area_fraction * max_area) transom_ = 0;
+  const bool wetted_transom = aft_area > options_.transom_area_fraction * max_area;
+  if (options_.transom == TransomTerms::on || (options_.transom == TransomTerms::automatic && wetted_transom))
+    transom_ = 0;
+}
+
+NumericSettings StripTheory::settings() const {
+  return {{"min_encounter_frequency", options_.min_encounter_frequency},
+          {"transom", std::string(has_transom() ? "on" : "off")},
+          {"transom_area_fraction", options_.transom_area_fraction},
+          {"surge_added_mass_fraction", options_.surge_added_mass_fraction},
+          {"encounter_frequency_step", options_.encounter_frequency_step}};
 }
 
 double StripTheory::solve_frequency(double encounter_frequency) const {
@@ -362,6 +394,7 @@ RadiationMatrices StripTheory::radiation_solved_at(double w, double speed) const
 Matrix6d infinite_frequency_added_mass(const std::vector<Strip>& strips, const SectionModel& model,
                                        const Environment& env, const Eigen::Vector3d& centre_of_gravity,
                                        double displaced_mass, const StripTheoryOptions& options) {
+  options.validate();
   std::vector<SectionCoefficients> limit(strips.size());
   for (std::size_t i = 0; i < strips.size(); ++i)
     if (!strips[i].section.empty()) limit[i] = model.infinite_frequency(strips[i].section, env);

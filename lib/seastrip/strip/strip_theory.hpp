@@ -27,6 +27,13 @@ namespace seastrip {
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
 
+// Whether STF's transom (end) terms are added.
+enum class TransomTerms {
+  automatic,  // where the aft end has a wetted transom (transom_area_fraction below)
+  on,         // always, with the aftmost strip's section as the transom
+  off,        // never (a pointed stern; or to see what the terms add)
+};
+
 struct StripTheoryOptions {
   // |omega_e| below this fraction of sqrt(g / L) is raised to it: the 2D
   // coefficients diverge (a33 ~ log omega) and the STF speed terms go as
@@ -34,10 +41,11 @@ struct StripTheoryOptions {
   // theory has nothing to say anyway. 0.2 sqrt(g/L) is a period of 5 natural
   // pitch periods of a typical ship; the results there are flagged.
   double min_encounter_frequency = 0.2;
-  // STF's transom (end) terms where the wetted section at the aft end of the
-  // immersed length (extrapolated from the two aftmost strips) is more than
-  // `transom_area_fraction` of the largest sectional area.
-  bool transom_terms = true;
+  // STF's transom (end) terms: automatic adds them where the wetted section at
+  // the aft end of the immersed length (extrapolated from the two aftmost
+  // strips) is more than `transom_area_fraction` (0 <= . < 1) of the largest
+  // sectional area.
+  TransomTerms transom = TransomTerms::automatic;
   double transom_area_fraction = 0.01;
   // Surge, which strip theory does not give: added mass as a fraction of the
   // displaced mass (a common estimate, 5%; e.g. Journee & Massie 2001 use
@@ -55,7 +63,14 @@ struct StripTheoryOptions {
   // suppressed): at a 1% step the error is 2e-5 to 6e-5 of the largest term,
   // at 2% 2e-4 (tests/strip/test_forward_speed.cpp measures it). 0 solves
   // every omega_e exactly. Zero speed always solves the given frequencies exactly.
+  // At most 0.1: the error measured at 1% and 2% grows 3 to 10 times per
+  // doubling of the step, which extrapolates to about 1% at a 10% step.
   double encounter_frequency_step = 0.01;
+
+  // Throws OptionError naming the field unless min_encounter_frequency > 0,
+  // 0 <= transom_area_fraction < 1, 0 <= surge_added_mass_fraction <= 1 and
+  // 0 <= encounter_frequency_step <= 0.1 (all finite).
+  void validate() const;
 };
 
 struct RadiationMatrices {
@@ -81,6 +96,13 @@ class StripTheory {
   const std::vector<Strip>& strips() const noexcept { return strips_; }
   double length() const noexcept { return length_; }
   bool has_transom() const noexcept { return transom_ >= 0; }
+  const StripTheoryOptions& options() const noexcept { return options_; }
+
+  // The options as used, under their case-file names (core/numerics.hpp):
+  // min_encounter_frequency, transom (on or off: automatic resolved for this
+  // hull), transom_area_fraction, surge_added_mass_fraction,
+  // encounter_frequency_step.
+  NumericSettings settings() const;
 
   // A(omega_e), B(omega_e) about G at forward speed U (STF Table 1).
   RadiationMatrices radiation(double encounter_frequency, double speed) const;

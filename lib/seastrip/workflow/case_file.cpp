@@ -28,6 +28,9 @@ class Reader {
 
   // Rejects keys not in `known`, naming the known ones.
   void check_keys(const YAML::Node& map, const std::string& field, std::initializer_list<const char*> known) const {
+    check_keys(map, field, std::vector<const char*>(known));
+  }
+  void check_keys(const YAML::Node& map, const std::string& field, const std::vector<const char*>& known) const {
     if (!map.IsMap()) fail(map, field, "expected a mapping of keys");
     for (const auto& kv : map) {
       // A list or mapping as a key (`? [a, b]`) has no text to compare.
@@ -75,6 +78,21 @@ class Reader {
     return static_cast<int>(v);
   }
 
+  // Any whole number; the caller (or the options' validate()) checks its range.
+  int whole(const YAML::Node& node, const std::string& field) const {
+    const double v = number(node, field);
+    if (v != std::floor(v) || std::abs(v) > 1e7)
+      fail(node, field, fmt::format("expected a whole number, got '{}'", node.Scalar()));
+    return static_cast<int>(v);
+  }
+
+  bool boolean(const YAML::Node& node, const std::string& field) const {
+    if (node.IsScalar() && node.Scalar() == "true") return true;
+    if (node.IsScalar() && node.Scalar() == "false") return false;
+    fail(node, field, node.IsScalar() ? fmt::format("expected true or false, got '{}'", node.Scalar())
+                                      : std::string("expected true or false"));
+  }
+
   std::string text(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar()) fail(node, field, "expected a text value");
     return node.Scalar();
@@ -120,6 +138,131 @@ std::vector<double> frequency_list(const Reader& r, const YAML::Node& node, cons
   }
   if (omega.empty()) r.fail(node, field, "no frequencies given");
   return omega;
+}
+
+// The keys of `analysis.numerics` (the README lists them with their
+// defaults), each with the method it belongs to (nullptr: strip theory, every
+// method) and the options field it sets, by the names validate() reports in
+// an OptionError. Units and ranges are those of the options structs:
+//  closefit (section/close_fit.hpp, CloseFitOptions):
+//   panels                   N on the half section (2N on a full piece), 2 ... 1000; 32
+//   lid_panels               interior-lid panels on the half waterline chord: auto = max(3, N/8), or 1 ... 1000
+//   irregular_frequency_lid  the damped interior lid that removes irregular frequencies; true
+//   corner_angle_deg         vertices turning more than this stay panel ends, 0 < . < 180; 20
+//   curvature_correction     the arc's self-influence on a flat panel; true
+//   use_symmetry             a mirror-symmetric section solved on its half; false: in full (a check); true
+//  lewis (section/lewis.hpp, UrsellTasaiOptions):
+//   multipole_tolerance      convergence: relative change of every coefficient per step, 0 < . < 1; 1e-5
+//   min_multipoles, max_multipoles  truncation range, 2 <= min <= max <= 70; 8, 70
+//   multipole_step           multipoles added per step, >= 1; 2
+//   multipole_extrapolation  Richardson extrapolation from M and M/2; true
+//  halfcircle (section/half_circle.hpp, HalfCircleOptions):
+//   heave_added_mass_coefficient  C_A on the heave added mass, > 0; 1
+//  every method (strip/strip_theory.hpp, StripTheoryOptions):
+//   min_encounter_frequency  floor on |omega_e| as a fraction of sqrt(g/L), > 0; 0.2
+//   transom                  STF transom terms: auto (where the stern is wetted), on, off; auto
+//   transom_area_fraction    auto's threshold, of the largest sectional area, 0 <= . < 1; 0.01
+//   surge_added_mass_fraction  surge added mass, of the displaced mass, 0 ... 1; 0.05
+//   encounter_frequency_step   relative step of the encounter-frequency grid at speed, 0 (exact) ... 0.1; 0.01
+struct NumericsKey {
+  const char* key;
+  const char* method;
+  const char* options;
+  const char* field;
+};
+constexpr NumericsKey kNumericsKeys[] = {
+    {"panels", "closefit", "CloseFitOptions", "panels"},
+    {"lid_panels", "closefit", "CloseFitOptions", "lid_panels"},
+    {"irregular_frequency_lid", "closefit", "CloseFitOptions", "suppress_irregular_frequencies"},
+    {"corner_angle_deg", "closefit", "CloseFitOptions", "corner_angle_deg"},
+    {"curvature_correction", "closefit", "CloseFitOptions", "curvature_correction"},
+    {"use_symmetry", "closefit", "CloseFitOptions", "use_symmetry"},
+    {"multipole_tolerance", "lewis", "UrsellTasaiOptions", "tolerance"},
+    {"min_multipoles", "lewis", "UrsellTasaiOptions", "min_multipoles"},
+    {"max_multipoles", "lewis", "UrsellTasaiOptions", "max_multipoles"},
+    {"multipole_step", "lewis", "UrsellTasaiOptions", "step"},
+    {"multipole_extrapolation", "lewis", "UrsellTasaiOptions", "extrapolate"},
+    {"heave_added_mass_coefficient", "halfcircle", "HalfCircleOptions", "added_mass_coefficient"},
+    {"min_encounter_frequency", nullptr, "StripTheoryOptions", "min_encounter_frequency"},
+    {"transom", nullptr, "StripTheoryOptions", "transom"},
+    {"transom_area_fraction", nullptr, "StripTheoryOptions", "transom_area_fraction"},
+    {"surge_added_mass_fraction", nullptr, "StripTheoryOptions", "surge_added_mass_fraction"},
+    {"encounter_frequency_step", nullptr, "StripTheoryOptions", "encounter_frequency_step"},
+};
+
+NumericsOptions numerics_section(const Reader& r, const YAML::Node& node, const std::string& method) {
+  const std::string where = "analysis.numerics";
+  std::vector<const char*> keys;
+  for (const NumericsKey& k : kNumericsKeys) keys.push_back(k.key);
+  r.check_keys(node, where, keys);
+  // A setting of another method would be silently unused: a convergence
+  // study on the wrong method would show nothing.
+  for (const NumericsKey& k : kNumericsKeys)
+    if (node[k.key] && k.method && method != k.method)
+      r.fail(node[k.key], where + "." + k.key,
+             fmt::format("a setting of the {} method, but analysis.method is {}", k.method, method));
+  const auto field = [&](const char* key) { return where + "." + key; };
+  NumericsOptions n;
+  CloseFitOptions& cf = n.section.close_fit;
+  if (node["panels"]) cf.panels = r.whole(node["panels"], field("panels"));
+  if (const YAML::Node v = node["lid_panels"]) {
+    if (v.IsScalar() && v.Scalar() == "auto") {
+      cf.lid_panels = -1;
+    } else {
+      cf.lid_panels = r.whole(v, field("lid_panels"));
+      if (cf.lid_panels < 1)
+        r.fail(v, field("lid_panels"),
+               fmt::format("expected auto or a whole number >= 1 (irregular_frequency_lid: false for no lid), got {}",
+                           cf.lid_panels));
+    }
+  }
+  if (node["irregular_frequency_lid"])
+    cf.suppress_irregular_frequencies = r.boolean(node["irregular_frequency_lid"], field("irregular_frequency_lid"));
+  if (node["corner_angle_deg"]) cf.corner_angle_deg = r.number(node["corner_angle_deg"], field("corner_angle_deg"));
+  if (node["curvature_correction"])
+    cf.curvature_correction = r.boolean(node["curvature_correction"], field("curvature_correction"));
+  if (node["use_symmetry"]) cf.use_symmetry = r.boolean(node["use_symmetry"], field("use_symmetry"));
+  UrsellTasaiOptions& ut = n.section.lewis;
+  if (node["multipole_tolerance"]) ut.tolerance = r.number(node["multipole_tolerance"], field("multipole_tolerance"));
+  if (node["min_multipoles"]) ut.min_multipoles = r.whole(node["min_multipoles"], field("min_multipoles"));
+  if (node["max_multipoles"]) ut.max_multipoles = r.whole(node["max_multipoles"], field("max_multipoles"));
+  if (node["multipole_step"]) ut.step = r.whole(node["multipole_step"], field("multipole_step"));
+  if (node["multipole_extrapolation"])
+    ut.extrapolate = r.boolean(node["multipole_extrapolation"], field("multipole_extrapolation"));
+  if (node["heave_added_mass_coefficient"])
+    n.section.half_circle.added_mass_coefficient =
+        r.number(node["heave_added_mass_coefficient"], field("heave_added_mass_coefficient"));
+  StripTheoryOptions& st = n.strip_theory;
+  if (node["min_encounter_frequency"])
+    st.min_encounter_frequency = r.number(node["min_encounter_frequency"], field("min_encounter_frequency"));
+  if (node["transom"]) {
+    const std::string t = r.choice(node["transom"], field("transom"), {"auto", "on", "off"});
+    st.transom = t == "on" ? TransomTerms::on : t == "off" ? TransomTerms::off : TransomTerms::automatic;
+  }
+  if (node["transom_area_fraction"])
+    st.transom_area_fraction = r.number(node["transom_area_fraction"], field("transom_area_fraction"));
+  if (node["surge_added_mass_fraction"])
+    st.surge_added_mass_fraction = r.number(node["surge_added_mass_fraction"], field("surge_added_mass_fraction"));
+  if (node["encounter_frequency_step"])
+    st.encounter_frequency_step = r.number(node["encounter_frequency_step"], field("encounter_frequency_step"));
+
+  // The ranges are the options' own (validate()), checked here once more to
+  // name the key and its line rather than fail when the run starts.
+  const auto validated = [&](const auto& options) {
+    try {
+      options.validate();
+    } catch (const OptionError& e) {
+      for (const NumericsKey& k : kNumericsKeys)
+        if (e.options() == k.options && e.field() == k.field)
+          r.fail(node[k.key] ? node[k.key] : node, field(k.key), e.constraint());
+      throw;  // a field without a key: a bug in the table above
+    }
+  };
+  if (method == "closefit") validated(cf);
+  if (method == "lewis") validated(ut);
+  if (method == "halfcircle") validated(n.section.half_circle);
+  validated(st);
+  return n;
 }
 
 const char* const dof_names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
@@ -297,7 +440,7 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
   // analysis
   if (const YAML::Node a = root["analysis"]) {
     r.check_keys(a, "analysis",
-                 {"method", "strips", "strip_spacing", "omega", "headings_deg", "speeds", "roll_damping"});
+                 {"method", "strips", "strip_spacing", "omega", "headings_deg", "speeds", "roll_damping", "numerics"});
     if (a["method"]) c.analysis.method = r.choice(a["method"], "analysis.method", {"halfcircle", "lewis", "closefit"});
     if (a["strips"]) c.analysis.strips.count = r.integer(a["strips"], "analysis.strips", 1);
     if (a["strip_spacing"])
@@ -330,6 +473,7 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
       if (rd["wave_amplitude"])
         o.wave_amplitude = r.positive(rd["wave_amplitude"], "analysis.roll_damping.wave_amplitude");
     }
+    if (a["numerics"]) c.analysis.numerics = numerics_section(r, a["numerics"], c.analysis.method);
   }
   if (c.analysis.omega.empty())
     for (int i = 0; i < 60; ++i) c.analysis.omega.push_back(0.2 + 1.8 * i / 59.0);

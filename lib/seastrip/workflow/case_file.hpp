@@ -14,6 +14,8 @@
 #include "seastrip/geometry/slicer.hpp"
 #include "seastrip/motion/roll_damping.hpp"
 #include "seastrip/operability/operability.hpp"
+#include "seastrip/section/section_options.hpp"
+#include "seastrip/strip/strip_theory.hpp"
 
 namespace seastrip::workflow {
 
@@ -27,9 +29,18 @@ struct HullSource {
   std::optional<double> origin_x; // hull-frame x of the body origin [m]; default mid-length
 };
 
+// `analysis.numerics`: every numerical setting of the section method and of
+// strip theory (case_file.cpp lists the keys); defaults are the options'
+// own. Only the options of the case's method are read.
+struct NumericsOptions {
+  SectionModelOptions section;
+  StripTheoryOptions strip_theory;
+};
+
 struct AnalysisOptions {
   std::string method = "closefit";  // halfcircle | lewis | closefit
   StripLayout strips;
+  NumericsOptions numerics;
   std::vector<double> omega;         // [rad/s]
   std::vector<double> headings_deg{180.0};
   std::vector<double> speeds{0.0};   // [m/s]

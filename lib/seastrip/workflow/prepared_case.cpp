@@ -93,6 +93,7 @@ SeakeepingInput seakeeping_input(const PreparedCase& pc) {
   in.roll_damping = c.analysis.roll_damping;
   in.roll_damping.bilge_keels = c.appendages.bilge_keels;
   for (const auto& p : c.points) in.points.push_back(p.position);
+  in.strip_theory = c.analysis.numerics.strip_theory;
   return in;
 }
 

@@ -1,6 +1,9 @@
 #include "seastrip/workflow/run.hpp"
 
+#include <algorithm>
 #include <utility>
+
+#include "seastrip/section/section_options.hpp"
 
 namespace seastrip::workflow {
 
@@ -14,8 +17,14 @@ CaseRun run_prepared_case(PreparedCase prepared, const Progress& progress) {
   CaseRun run;
   run.prepared = std::move(prepared);
   run.input = seakeeping_input(run.prepared);
-  run.model = make_section_model(run.prepared.case_file.analysis.method);
+  const AnalysisOptions& analysis = run.prepared.case_file.analysis;
+  run.model = make_section_model(analysis.method, analysis.numerics.section);
   run.result = run_seakeeping(run.input, *run.model, progress);
+  // The strip layout is the slicer's, which the engine does not see: beside the strip count.
+  auto& record = run.result.numerics;
+  auto count = std::find_if(record.begin(), record.end(), [](const NumericSetting& s) { return s.name == "strips"; });
+  record.insert(count == record.end() ? record.end() : count + 1,
+                {"strip_spacing", std::string(analysis.strips.spacing == StripSpacing::cosine ? "cosine" : "uniform")});
   return run;
 }
 
@@ -36,7 +45,8 @@ io::HydroDatabase hydro_database(const CaseRun& run, bool with_sectional) {
   db.method = std::string(model.name());
   for (const auto& w : pc.warnings) db.warnings.push_back(w);
   db.added_mass_infinite_frequency = infinite_frequency_added_mass(
-      input.strips, model, input.environment, input.hydrostatics.centre_of_gravity, input.hydrostatics.displacement_mass);
+      input.strips, model, input.environment, input.hydrostatics.centre_of_gravity, input.hydrostatics.displacement_mass,
+      input.strip_theory);
   if (with_sectional) {
     io::SectionalTable t;
     for (const Strip& s : input.strips) {
