@@ -140,10 +140,11 @@ std::vector<double> frequency_list(const Reader& r, const YAML::Node& node, cons
   return omega;
 }
 
-// The keys of `analysis.numerics` (the README lists them with their
-// defaults), each with the method it belongs to (nullptr: strip theory, every
-// method) and the options field it sets, by the names validate() reports in
-// an OptionError. Units and ranges are those of the options structs:
+// The keys of `analysis.numerics` (docs/conventions.md#defaults lists them
+// with their defaults), each with the method it belongs to (nullptr: strip
+// theory, every method) and the options field it sets, by the names
+// validate() reports in an OptionError. Units and ranges are those of the
+// options structs:
 //  closefit (section/close_fit.hpp, CloseFitOptions):
 //   panels                   N on the half section (2N on a full piece), 2 ... 1000; 32
 //   lid_panels               interior-lid panels on the half waterline chord: auto = max(3, N/8), or 1 ... 1000
