@@ -317,7 +317,8 @@ SeakeepingWithMeanDrift run_seakeeping_with_mean_drift(const SeakeepingInput& in
                                                        const SeakeepingProgress& progress) {
   options.validate();
   const Hydrostatics& h = input.hydrostatics;
-  const StripTheory strips(input.strips, model, input.environment, h.centre_of_gravity, h.displacement_mass);
+  const StripTheory strips(input.strips, model, input.environment, h.centre_of_gravity, h.displacement_mass,
+                           input.strip_theory);
   SeakeepingWithMeanDrift out;
   out.seakeeping = run_seakeeping(input, strips, progress);
   out.drift = mean_drift(input, out.seakeeping, strips, options);

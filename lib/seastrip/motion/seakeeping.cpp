@@ -58,7 +58,7 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const SectionModel& m
   if (in.omega.empty() || in.headings.empty() || in.speeds.empty())
     throw Error("a seakeeping run needs at least one frequency, heading and speed");
   const Hydrostatics& h = in.hydrostatics;
-  const StripTheory strips(in.strips, model, in.environment, h.centre_of_gravity, h.displacement_mass);
+  const StripTheory strips(in.strips, model, in.environment, h.centre_of_gravity, h.displacement_mass, in.strip_theory);
   return run_seakeeping(in, strips, progress);
 }
 
@@ -70,6 +70,9 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
   const Eigen::Vector3d cog = h.centre_of_gravity;
 
   SeakeepingResult out;
+  out.numerics = {{"method", std::string(strips.model().name())}, {"strips", static_cast<int>(in.strips.size())}};
+  for (auto& s : strips.model().settings()) out.numerics.push_back(std::move(s));
+  for (auto& s : strips.settings()) out.numerics.push_back(std::move(s));
   out.mass = rigid_body_mass_matrix(h.mass, in.gyration);
   out.stiffness = h.stiffness;
   if (in.gyration.roll <= 0.0 || in.gyration.pitch <= 0.0 || in.gyration.yaw <= 0.0)

@@ -107,6 +107,10 @@ struct UrsellTasaiOptions {
   int max_multipoles = 70;  // at most 70: 160 nodes resolve the harmonics up to 2M + 4
   int step = 2;
   bool extrapolate = true;  // false: plain truncated series (for convergence studies)
+
+  // Throws OptionError naming the field unless tolerance > 0,
+  // 2 <= min_multipoles <= max_multipoles <= 70 and step >= 1.
+  void validate() const;
 };
 
 // The solved radiation problem of one Lewis form at one frequency.
@@ -134,8 +138,10 @@ LewisRadiation solve_ursell_tasai(const LewisForm& form, double omega, const Env
 // form's warnings; prepare_section panels it once per strip.
 class LewisSectionModel final : public SectionModel {
  public:
-  explicit LewisSectionModel(UrsellTasaiOptions options = {}) : options_(options) {}
+  explicit LewisSectionModel(UrsellTasaiOptions options = {}) : options_(options) { options_.validate(); }
   std::string_view name() const override { return "lewis"; }
+  // multipole_tolerance, min_multipoles, max_multipoles, multipole_step, multipole_extrapolation.
+  NumericSettings settings() const override;
   std::unique_ptr<SectionSolution> solve(const Section& section, double omega,
                                          const Environment& env) const override;
   SectionCoefficients infinite_frequency(const Section& section, const Environment& env) const override;
