@@ -7,31 +7,14 @@
 #include <numbers>
 
 #include "seastrip/drift/mean_drift.hpp"
-#include "seastrip/geometry/hydrostatics.hpp"
-#include "seastrip/geometry/parametric.hpp"
-#include "seastrip/geometry/slicer.hpp"
+#include "wigley_case.hpp"
 
 namespace {
 
 using namespace seastrip;
 
 SeakeepingInput wigley(bool with_speed) {
-  SeakeepingInput input;
-  WigleyParameters p;
-  p.form = WigleyForm::journee_1;
-  LoadingCondition lc;
-  lc.draft = p.draft;
-  lc.kg = 0.11;
-  lc.gyration = {0.12, 0.75, 0.75};
-  const FloatingHull hull = place_in_body_frame(wigley_hull(p), lc);
-  input.environment.rho = 1000.0;
-  input.strips = MeshSlicer(hull.mesh).strips({40, StripSpacing::uniform});
-  input.hydrostatics = evaluate_hydrostatics(integrate_wetted_mesh(hull.mesh), lc, hull.z_keel, input.environment);
-  input.gyration = lc.gyration;
-  for (int i = 0; i < 100; ++i) input.omega.push_back(2.0 + 12.0 * i / 99.0);
-  for (int i = 0; i < 13; ++i) input.headings.push_back(i * std::numbers::pi / 12.0);
-  input.speeds = with_speed ? std::vector<double>{0.0, 1.628} : std::vector<double>{0.0};
-  return input;
+  return benchmarks::wigley_input(with_speed ? std::vector<double>{0.0, 1.628} : std::vector<double>{0.0});
 }
 
 void BM_Run(benchmark::State& state, bool with_speed, bool with_drift) {

@@ -6,33 +6,15 @@
 
 #include <numbers>
 
-#include "seastrip/geometry/hydrostatics.hpp"
-#include "seastrip/geometry/parametric.hpp"
-#include "seastrip/geometry/slicer.hpp"
 #include "seastrip/motion/seakeeping.hpp"
+#include "wigley_case.hpp"
 
 namespace {
 
 using namespace seastrip;
 
 struct Case {
-  SeakeepingInput input;
-  Case() {
-    WigleyParameters p;
-    p.form = WigleyForm::journee_1;
-    LoadingCondition lc;
-    lc.draft = p.draft;
-    lc.kg = 0.11;
-    lc.gyration = {0.12, 0.75, 0.75};
-    const FloatingHull hull = place_in_body_frame(wigley_hull(p), lc);
-    input.environment.rho = 1000.0;
-    input.strips = MeshSlicer(hull.mesh).strips({40, StripSpacing::uniform});
-    input.hydrostatics = evaluate_hydrostatics(integrate_wetted_mesh(hull.mesh), lc, hull.z_keel, input.environment);
-    input.gyration = lc.gyration;
-    for (int i = 0; i < 100; ++i) input.omega.push_back(2.0 + 12.0 * i / 99.0);
-    for (int i = 0; i < 13; ++i) input.headings.push_back(i * std::numbers::pi / 12.0);
-    input.speeds = {0.0};
-  }
+  SeakeepingInput input = benchmarks::wigley_input();
 };
 
 const Case& wigley() {
@@ -48,7 +30,7 @@ BENCHMARK_CAPTURE(BM_FullRun, halfcircle, "halfcircle")->Unit(benchmark::kMillis
 BENCHMARK_CAPTURE(BM_FullRun, lewis, "lewis")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FullRun, closefit, "closefit")->Unit(benchmark::kMillisecond);
 
-// The case: two speeds (0 and Fn = 0.3). With speed every heading has
+// The two-speed case: two speeds (0 and Fn = 0.3). With speed every heading has
 // its own encounter frequencies (~1200 distinct omega_e here); the sections
 // are solved on a 1% grid of encounter frequencies and interpolated
 // (StripTheoryOptions::encounter_frequency_step), ~450 nodes over the range met.

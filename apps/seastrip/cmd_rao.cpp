@@ -27,7 +27,10 @@ void add_rao_command(CLI::App& app) {
       warn(r.result.warnings);
       if (!opt->plot.empty()) io::write_file_atomically(opt->plot, presentation::rao_svg(r));
       switch (opt->output.format) {
-        case Format::json: emit(opt->output, to_text(presentation::rao_json(r.prepared, r.result))); break;
+        case Format::json:
+          warn(r.drift.warnings);  // the mean forces' own, shown where they are written
+          emit(opt->output, to_text(presentation::rao_json(r)));
+          break;
         case Format::csv: emit(opt->output, presentation::rao_csv(r)); break;
         case Format::text: emit(opt->output, presentation::rao_text(r)); break;
       }

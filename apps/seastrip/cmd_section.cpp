@@ -1,6 +1,7 @@
 // seastrip section: the 2D hydrodynamics of one section by one method.
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -100,6 +101,7 @@ void add_section_command(CLI::App& app) {
     std::string semicircle, rectangle, lewis, contour;
     std::string omega;
     double heading_deg = 90.0;
+    double depth = std::numeric_limits<double>::infinity();  // inf: deep water
     std::string plot;
     OutputOptions output;
   };
@@ -116,11 +118,14 @@ void add_section_command(CLI::App& app) {
   shapes->require_option(1);
   cmd->add_option("--omega", opt->omega, "W1,W2,...: frequencies [rad/s] (default: 40 from 0.1 to 2 in omega sqrt(B/2g))");
   cmd->add_option("--heading", opt->heading_deg, "Wave direction for the wave force [deg] (90: beam seas)")->default_str("90");
+  cmd->add_option("--depth", opt->depth, "Water depth H [m] (default: deep water); closefit and lewis")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--plot", opt->plot, "Draw the non-dimensional coefficients against omega sqrt(B/2g) into this SVG");
   add_output_options(*cmd, opt->output, true);
 
   cmd->callback([opt] {
-    const Environment env;
+    Environment env;
+    env.depth = opt->depth;
     Section section;
     std::string shape;
     std::optional<LewisForm> form;
@@ -150,6 +155,12 @@ void add_section_command(CLI::App& app) {
     }
     const double B = section.waterline_breadth;
     if (!(B > 0.0) || !(section.draft > 0.0)) throw InputError("command line", "shape", "the section has no breadth or draft");
+    if (!env.deep_water()) {
+      if (!(env.depth > section.draft))
+        throw InputError("command line", "--depth",
+                         fmt::format("the water depth {:g} m must exceed the section's draft {:g} m", env.depth, section.draft));
+      shape += fmt::format(", water depth {:g} m", env.depth);
+    }
     std::vector<double> omega;
     if (opt->omega.empty()) {
       for (int i = 0; i < 40; ++i) omega.push_back((0.1 + 1.9 * i / 39.0) / std::sqrt(B / (2 * env.g)));
@@ -200,6 +211,7 @@ void add_section_command(CLI::App& app) {
     if (opt->output.format == Format::json) {
       nlohmann::json j{{"method", opt->method}, {"shape", shape}, {"breadth", B}, {"draft", section.draft},
                        {"area", section.area}, {"omega", omega}, {"heading_deg", opt->heading_deg}};
+      if (!env.deep_water()) j["water_depth"] = env.depth;
       auto column = [&](auto get) {
         std::vector<double> v;
         for (const auto& k : c) v.push_back(get(k));

@@ -863,5 +863,72 @@ TEST(CliNumerics, RaoJsonReportAndBadValues) {
   EXPECT_TRUE(contains(r.err, bad.string() + ":line 14: analysis.numerics.panels: expected 2 to 1000")) << r.err;
 }
 
+// ------------------------------------------------------------ mean wave forces
+// `rao` JSON carries the mean forces per unit wave amplitude squared. The North
+// Sea barge in short beam waves (omega 3 rad/s, lambda 6.8 m, short against
+// its 27.4 m breadth) reflects them completely from its wall side: the sway drift
+// per unit length is the radiation-stress value (1/2) rho g (Longuet-Higgins
+// 1977), over the barge's 91.44 m length; in head seas it has no sway drift.
+TEST(CliMeanDrift, RaoJsonCarriesTheMeanForces) {
+  const CliRun r = run({"rao", barge_case.string(), "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const auto& f = j.at("mean_drift_force");
+  const auto headings = j.at("headings_deg").get<std::vector<double>>();
+  const auto omega = j.at("omega").get<std::vector<double>>();
+  ASSERT_EQ(f.size(), 1u);
+  ASSERT_EQ(f[0].size(), headings.size());
+  ASSERT_EQ(f[0][0].size(), omega.size());
+  ASSERT_EQ(f[0][0][0].size(), 3u);
+  const std::size_t beam = static_cast<std::size_t>(std::find(headings.begin(), headings.end(), 90.0) - headings.begin());
+  const std::size_t head = static_cast<std::size_t>(std::find(headings.begin(), headings.end(), 180.0) - headings.begin());
+  const double full_reflection = 0.5 * 1025.0 * 9.81 * 91.44;
+  EXPECT_NEAR(f[0][beam].back()[1].get<double>(), full_reflection, 0.02 * full_reflection);
+  EXPECT_NEAR(f[0][head].back()[1].get<double>(), 0.0, 1e-9 * full_reflection);
+  EXPECT_EQ(j.at("mean_drift").at("added_resistance_method"), "gerritsma_beukelman");
+}
+
+// `response` gives them in the sea state: the added resistance is minus the
+// mean surge force and never negative in head seas (energy is taken out of the
+// waves), and the same warnings reach stderr and the JSON.
+TEST(CliMeanDrift, ResponseGivesTheMeanForcesInTheSea) {
+  const CliRun r = run({"response", barge_case.string(), "--hs", "2", "--tp", "8", "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const auto headings = j.at("headings_deg").get<std::vector<double>>();
+  const std::size_t head = static_cast<std::size_t>(std::find(headings.begin(), headings.end(), 180.0) - headings.begin());
+  const double raw = j.at("mean_added_resistance")[0][head].get<double>();
+  EXPECT_GT(raw, 0.0);
+  EXPECT_DOUBLE_EQ(raw, -j.at("mean_drift_force")[0][head][0].get<double>());
+  for (const auto& w : j.at("mean_drift").at("warnings")) EXPECT_TRUE(contains(r.err, w.get<std::string>()));
+  const CliRun text = run({"response", barge_case.string(), "--hs", "2", "--tp", "8"});
+  EXPECT_TRUE(contains(text.out, "mean wave forces: added resistance")) << text.out;
+}
+
+// ------------------------------------------------------------ section --depth
+// In water of 1.5 drafts the heave added mass of a 20 x 5 m rectangle at
+// omega 0.6 rad/s is over twice its deep-water value (3D panel runs of the
+// 100 x 20 x 5 m box show the same factor 2); a depth at or below the draft is
+// refused, naming the option.
+TEST(CliSection, FiniteDepth) {
+  const CliRun deep = run({"section", "--method", "closefit", "--rectangle", "20,5", "--omega", "0.6", "--format", "json"});
+  const CliRun shallow = run({"section", "--method", "closefit", "--rectangle", "20,5", "--omega", "0.6", "--depth",
+                              "7.5", "--format", "json"});
+  ASSERT_EQ(deep.exit_code, 0) << deep.err;
+  ASSERT_EQ(shallow.exit_code, 0) << shallow.err;
+  const nlohmann::json d = nlohmann::json::parse(deep.out), s = nlohmann::json::parse(shallow.out);
+  EXPECT_FALSE(d.contains("water_depth"));
+  EXPECT_EQ(s.at("water_depth").get<double>(), 7.5);
+  const double ratio = s.at("a33")[0].get<double>() / d.at("a33")[0].get<double>();
+  EXPECT_GT(ratio, 2.0);
+  EXPECT_LT(ratio, 2.6);
+  const CliRun bad = run({"section", "--method", "closefit", "--rectangle", "20,5", "--depth", "5"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_TRUE(contains(bad.err, "--depth")) << bad.err;
+  const CliRun half = run({"section", "--method", "halfcircle", "--semicircle", "5", "--omega", "0.6", "--depth", "20"});
+  EXPECT_EQ(half.exit_code, 1);
+  EXPECT_TRUE(contains(half.err, "closefit")) << half.err;
+}
+
 }  // namespace
 }  // namespace seastrip::cli

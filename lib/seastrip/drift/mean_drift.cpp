@@ -321,8 +321,9 @@ SeakeepingWithMeanDrift run_seakeeping_with_mean_drift(const SeakeepingInput& in
                            input.strip_theory);
   SeakeepingWithMeanDrift out;
   out.seakeeping = run_seakeeping(input, strips, progress);
+  // The mean forces' warnings stay with them (drift.warnings): a front end
+  // shows them where it writes the mean forces.
   out.drift = mean_drift(input, out.seakeeping, strips, options);
-  for (const auto& w : out.drift.warnings) out.seakeeping.warnings.push_back(w);
   return out;
 }
 

@@ -239,4 +239,15 @@ nlohmann::json rao_json(const PreparedCase& pc, const SeakeepingResult& r) {
   return j;
 }
 
+nlohmann::json rao_json(const workflow::CaseRun& run) {
+  nlohmann::json j = rao_json(run.prepared, run.result);
+  j["mean_drift_force"] = nested_json<3>(
+      run.drift.force, [](const MeanWaveForce& f) { return nlohmann::json{f.surge, f.sway, f.yaw}; });
+  j["mean_drift"] = {{"added_resistance_method", std::string(to_string(run.drift.options.added_resistance))},
+                     {"short_wave_correction", run.drift.options.short_wave_correction},
+                     {"components", {"surge", "sway", "yaw"}},
+                     {"warnings", run.drift.warnings}};
+  return j;
+}
+
 }  // namespace seastrip::presentation

@@ -7,7 +7,7 @@
 #include "seastrip/core/numerics.hpp"
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/geometry/section.hpp"
-#include "seastrip/workflow/prepared_case.hpp"
+#include "seastrip/workflow/run.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 
 namespace seastrip::presentation {
@@ -58,5 +58,10 @@ nlohmann::json coefficients_json(const workflow::PreparedCase& pc, const Seakeep
 // `seastrip rao`: omega, speeds, headings_deg, dofs, amplitude and phase
 // [speed][heading][omega][6], natural_modes, points, numerics.
 nlohmann::json rao_json(const workflow::PreparedCase& pc, const SeakeepingResult& r);
+// The same for a case run, with its mean wave forces: `mean_drift_force`
+// [speed][heading][omega][surge, sway, yaw] per unit wave amplitude squared
+// (N/m^2, N m/m^2; body axes about G; surge at forward speed = -R_aw / zeta_a^2)
+// and `mean_drift` {added_resistance_method, short_wave_correction, warnings}.
+nlohmann::json rao_json(const workflow::CaseRun& run);
 
 }  // namespace seastrip::presentation

@@ -108,6 +108,16 @@ nlohmann::json response_json(const workflow::CaseRun& run, const workflow::CaseR
       if (!lin.roll.empty()) {  // [speed][heading]: the stochastic linearisation of the viscous roll damping
         j["roll_linearisation"] = nested_json<2>(lin.roll, roll_linearisation_json);
       }
+      // The mean wave forces in this sea [speed][heading]: the added resistance
+      // R_aw [N] (minus the mean surge force) and the force [surge N, sway N, yaw N m].
+      j["mean_added_resistance"] = nested_json<2>(response.mean_forces.force, [](const MeanWaveForce& f) { return -f.surge; });
+      j["mean_drift_force"] = nested_json<2>(
+          response.mean_forces.force, [](const MeanWaveForce& f) { return nlohmann::json{f.surge, f.sway, f.yaw}; });
+      nlohmann::json drift_warnings = run.drift.warnings;
+      for (const auto& w : response.mean_forces.warnings) drift_warnings.push_back(w);
+      j["mean_drift"] = {{"added_resistance_method", std::string(to_string(run.drift.options.added_resistance))},
+                         {"components", {"surge", "sway", "yaw"}},
+                         {"warnings", drift_warnings}};
       j["warnings"] = r.warnings;
   return j;
 }
@@ -164,6 +174,15 @@ std::string response_text(const workflow::CaseRun& run, const workflow::CaseResp
           }
         }
         out += t.str();
+        {
+          // In kN; below a micronewton (a force this heading cannot have,
+          // rounding noise) as 0.
+          const MeanWaveForce& f = response.mean_forces.force[s][b];
+          auto kilo = [](double v) { return std::abs(v) < 1e-6 ? 0.0 : v / 1e3; };
+          out += fmt::format("mean wave forces: added resistance {:.4g} kN, sway drift {:.4g} kN, yaw {:.4g} kN m "
+                             "(body axes about G)\n",
+                             kilo(-f.surge), kilo(f.sway), kilo(f.yaw));
+        }
         if (!c.points.empty()) {
           TextTable w({"point", "z [m]", "relative motion signif. [m]", "Tz [s]", "most probable max [m]",
                            "P(deck wet)", "wet per hour", "P(emerge)", "P(slam)", "slams per hour"});

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/expint.hpp>
 #include <cmath>
 #include <limits>
@@ -19,57 +20,26 @@ using cd = std::complex<double>;
 constexpr double pi = std::numbers::pi;
 constexpr int gauss_points = 16;
 
-// Gauss-Legendre abscissae and weights on [-1, 1] (Newton on P_n from the
-// Chebyshev guesses; Abramowitz & Stegun 25.4.29), made once.
-struct GaussLegendre {
-  std::array<double, gauss_points> x{}, w{};
-  GaussLegendre() {
-    const int n = gauss_points;
-    for (int i = 0; i < n; ++i) {
-      double t = std::cos(pi * (i + 0.75) / (n + 0.5));
-      double dp = 0.0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1.0, p1 = t;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (t * p1 - p0) / (t * t - 1.0);
-        const double step = p1 / dp;
-        t -= step;
-        if (std::abs(step) < 1e-16) break;
-      }
-      x[static_cast<std::size_t>(i)] = t;
-      w[static_cast<std::size_t>(i)] = 2.0 / ((1.0 - t * t) * dp * dp);
+// Gauss-Legendre nodes and weights on [-1, 1], from Boost.Math's rule (which
+// holds the non-negative half of an even rule) expanded to the whole interval,
+// made once per rule.
+template <int N>
+struct GaussLegendreRule {
+  static_assert(N % 2 == 0, "the expansion below is for even rules");
+  std::array<double, N> x{}, w{};
+  GaussLegendreRule() {
+    const auto& a = boost::math::quadrature::gauss<double, N>::abscissa();
+    const auto& b = boost::math::quadrature::gauss<double, N>::weights();
+    for (std::size_t i = 0; i < N / 2; ++i) {
+      x[N / 2 - 1 - i] = -a[i];
+      w[N / 2 - 1 - i] = b[i];
+      x[N / 2 + i] = a[i];
+      w[N / 2 + i] = b[i];
     }
   }
 };
-
-struct GaussLegendre8 {
-  std::array<double, 8> x{}, w{};
-  GaussLegendre8() {
-    const int n = 8;
-    for (int i = 0; i < n; ++i) {
-      double t = std::cos(pi * (i + 0.75) / (n + 0.5));
-      double dp = 0.0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1.0, p1 = t;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (t * p1 - p0) / (t * t - 1.0);
-        const double step = p1 / dp;
-        t -= step;
-        if (std::abs(step) < 1e-16) break;
-      }
-      x[static_cast<std::size_t>(i)] = t;
-      w[static_cast<std::size_t>(i)] = 2.0 / ((1.0 - t * t) * dp * dp);
-    }
-  }
-};
+using GaussLegendre = GaussLegendreRule<gauss_points>;
+using GaussLegendre8 = GaussLegendreRule<8>;
 
 const GaussLegendre& gauss_legendre() {
   static const GaussLegendre rule;

@@ -34,8 +34,12 @@ CaseResponse short_term_response(const CaseRun& run, const SeaState& sea) {
         out.exceedances[s][b].push_back(e);
       }
   }
+  out.mean_forces = mean_drift_in_sea(input, run.drift, sea);
   out.warnings = run.warnings();
   out.warnings.insert(out.warnings.end(), r.warnings.begin(), r.warnings.end());
+  // The mean forces this response carries: their warnings too.
+  out.warnings.insert(out.warnings.end(), run.drift.warnings.begin(), run.drift.warnings.end());
+  out.warnings.insert(out.warnings.end(), out.mean_forces.warnings.begin(), out.mean_forces.warnings.end());
   return out;
 }
 

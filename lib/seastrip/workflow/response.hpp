@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "seastrip/drift/sea.hpp"
 #include "seastrip/motion/response.hpp"
 #include "seastrip/wave/statistics.hpp"
 #include "seastrip/workflow/run.hpp"
@@ -26,7 +27,12 @@ struct CaseResponse {
   LinearisedShortTermResponse linearised;  // .response: the statistics; .roll: the linearisation per speed, heading
   // [speed][heading][point]
   std::vector<std::vector<std::vector<PointExceedances>>> exceedances;
-  double slamming_threshold_velocity = 0.0;  // Ochi's 0.093 sqrt(g L), L the waterline length [m/s]
+  double slamming_threshold_velocity = 0.0;
+  // The mean wave forces in this sea [N, N, N m] per speed and heading (mean
+  // wave direction), from the run's regular-wave mean forces: 2 int S(omega)
+  // F(omega) / zeta_a^2 d omega with the spreading (drift/sea.hpp). With viscous
+  // roll damping they use the regular-wave linearisation's motions.
+  MeanForceInSea mean_forces;  // Ochi's 0.093 sqrt(g L), L the waterline length [m/s]
 
   const ShortTermResponse& statistics() const noexcept { return linearised.response; }
   // Every warning of the run and of the response, in that order.

@@ -19,7 +19,11 @@ CaseRun run_prepared_case(PreparedCase prepared, const Progress& progress) {
   run.input = seakeeping_input(run.prepared);
   const AnalysisOptions& analysis = run.prepared.case_file.analysis;
   run.model = make_section_model(analysis.method, analysis.numerics.section);
-  run.result = run_seakeeping(run.input, *run.model, progress);
+  // One StripTheory for the run and the mean forces: they reuse its cached
+  // sections (about 1.5% more time; docs/performance.md#bench_drift).
+  SeakeepingWithMeanDrift both = run_seakeeping_with_mean_drift(run.input, *run.model, {}, progress);
+  run.result = std::move(both.seakeeping);
+  run.drift = std::move(both.drift);
   // The strip layout is the slicer's, which the engine does not see: beside the strip count.
   auto& record = run.result.numerics;
   auto count = std::find_if(record.begin(), record.end(), [](const NumericSetting& s) { return s.name == "strips"; });

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 
+#include "seastrip/drift/mean_drift.hpp"
 #include "seastrip/io/database.hpp"
 #include "seastrip/motion/seakeeping.hpp"
 #include "seastrip/section/section_model.hpp"
@@ -22,6 +23,12 @@ struct CaseRun {
   SeakeepingInput input;
   SeakeepingResult result;
   std::shared_ptr<const SectionModel> model;  // the case's section method, as run
+  // The mean (second-order) wave forces per unit wave amplitude squared, from
+  // the same strips (drift/mean_drift.hpp: Gerritsma-Beukelman added
+  // resistance with Faltinsen's short-wave term in surge, the strips'
+  // reflection in sway and yaw). Its warnings are its own: only the outputs
+  // that carry the mean forces show them.
+  MeanDriftResult drift;
 
   // Every warning of the preparation and the run, in that order.
   std::vector<std::string> warnings() const;
