@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <set>
 
+#include "seastrip/core/dof.hpp"
 #include "seastrip/core/error.hpp"
 #include "seastrip/wave/dispersion.hpp"
 
@@ -114,37 +115,44 @@ StripIntegrals integrate_strips(const std::vector<Strip>& strips, const Eigen::V
   return s;
 }
 
+// The ship's degrees of freedom as matrix and vector indices
+// (docs/conventions.md#degrees-of-freedom), so the assembly below reads like
+// STF's Table 1. (The sections' own force arrays are indexed sway, heave, roll
+// = 0, 1, 2: section_model.hpp.)
+constexpr int surge = index(Dof::surge), sway = index(Dof::sway), heave = index(Dof::heave), roll = index(Dof::roll),
+              pitch = index(Dof::pitch), yaw = index(Dof::yaw);
+
 // STF (1970) Table 1: A and B (all but surge) from the strip integrals, the
 // transom section t at x_A (xa about G), speed U and frequency of oscillation w.
 void assemble_radiation(const StripIntegrals& s, const SectionAtG& t, double xa, double U, double w, Matrix6d& A,
                         Matrix6d& B) {
   const double q = U / (w * w), q2 = U * U / (w * w);
   // Heave and pitch (STF Table 1).
-  A(2, 2) = s.a.s33 - q * t.b33;
-  B(2, 2) = s.b.s33 + U * t.a33;
-  A(2, 4) = s.a.s35 - q * s.b.s33 + q * xa * t.b33 - q2 * t.a33;
-  B(2, 4) = s.b.s35 + U * s.a.s33 - U * xa * t.a33 - q2 * t.b33;
-  A(4, 2) = s.a.s35 + q * s.b.s33 + q * xa * t.b33;
-  B(4, 2) = s.b.s35 - U * s.a.s33 - U * xa * t.a33;
-  A(4, 4) = s.a.s55 + q2 * s.a.s33 - q * xa * xa * t.b33 + q2 * xa * t.a33;
-  B(4, 4) = s.b.s55 + q2 * s.b.s33 + U * xa * xa * t.a33 + q2 * xa * t.b33;
+  A(heave, heave) = s.a.s33 - q * t.b33;
+  B(heave, heave) = s.b.s33 + U * t.a33;
+  A(heave, pitch) = s.a.s35 - q * s.b.s33 + q * xa * t.b33 - q2 * t.a33;
+  B(heave, pitch) = s.b.s35 + U * s.a.s33 - U * xa * t.a33 - q2 * t.b33;
+  A(pitch, heave) = s.a.s35 + q * s.b.s33 + q * xa * t.b33;
+  B(pitch, heave) = s.b.s35 - U * s.a.s33 - U * xa * t.a33;
+  A(pitch, pitch) = s.a.s55 + q2 * s.a.s33 - q * xa * xa * t.b33 + q2 * xa * t.a33;
+  B(pitch, pitch) = s.b.s55 + q2 * s.b.s33 + U * xa * xa * t.a33 + q2 * xa * t.b33;
   // Sway, roll and yaw (STF Table 1).
-  A(1, 1) = s.a.s22 - q * t.b22;
-  B(1, 1) = s.b.s22 + U * t.a22;
-  A(1, 3) = A(3, 1) = s.a.s24 - q * t.b24;
-  B(1, 3) = B(3, 1) = s.b.s24 + U * t.a24;
-  A(1, 5) = s.a.s26 + q * s.b.s22 - q * xa * t.b22 + q2 * t.a22;
-  B(1, 5) = s.b.s26 - U * s.a.s22 + U * xa * t.a22 + q2 * t.b22;
-  A(5, 1) = s.a.s26 - q * s.b.s22 - q * xa * t.b22;
-  B(5, 1) = s.b.s26 + U * s.a.s22 + U * xa * t.a22;
-  A(3, 3) = s.a.s44 - q * t.b44;
-  B(3, 3) = s.b.s44 + U * t.a44;
-  A(3, 5) = s.a.s46 + q * s.b.s24 - q * xa * t.b24 + q2 * t.a24;
-  B(3, 5) = s.b.s46 - U * s.a.s24 + U * xa * t.a24 + q2 * t.b24;
-  A(5, 3) = s.a.s46 - q * s.b.s24 - q * xa * t.b24;
-  B(5, 3) = s.b.s46 + U * s.a.s24 + U * xa * t.a24;
-  A(5, 5) = s.a.s66 + q2 * s.a.s22 - q * xa * xa * t.b22 + q2 * xa * t.a22;
-  B(5, 5) = s.b.s66 + q2 * s.b.s22 + U * xa * xa * t.a22 + q2 * xa * t.b22;
+  A(sway, sway) = s.a.s22 - q * t.b22;
+  B(sway, sway) = s.b.s22 + U * t.a22;
+  A(sway, roll) = A(roll, sway) = s.a.s24 - q * t.b24;
+  B(sway, roll) = B(roll, sway) = s.b.s24 + U * t.a24;
+  A(sway, yaw) = s.a.s26 + q * s.b.s22 - q * xa * t.b22 + q2 * t.a22;
+  B(sway, yaw) = s.b.s26 - U * s.a.s22 + U * xa * t.a22 + q2 * t.b22;
+  A(yaw, sway) = s.a.s26 - q * s.b.s22 - q * xa * t.b22;
+  B(yaw, sway) = s.b.s26 + U * s.a.s22 + U * xa * t.a22;
+  A(roll, roll) = s.a.s44 - q * t.b44;
+  B(roll, roll) = s.b.s44 + U * t.a44;
+  A(roll, yaw) = s.a.s46 + q * s.b.s24 - q * xa * t.b24 + q2 * t.a24;
+  B(roll, yaw) = s.b.s46 - U * s.a.s24 + U * xa * t.a24 + q2 * t.b24;
+  A(yaw, roll) = s.a.s46 - q * s.b.s24 - q * xa * t.b24;
+  B(yaw, roll) = s.b.s46 + U * s.a.s24 + U * xa * t.a24;
+  A(yaw, yaw) = s.a.s66 + q2 * s.a.s22 - q * xa * xa * t.b22 + q2 * xa * t.a22;
+  B(yaw, yaw) = s.b.s66 + q2 * s.b.s22 + U * xa * xa * t.a22 + q2 * xa * t.b22;
   // STF derive their speed terms for port-starboard symmetric sections; the
   // asymmetric couplings enter with their zero-speed integrals at every speed.
   A += s.asymmetric_a;
@@ -402,7 +410,7 @@ RadiationMatrices StripTheory::radiation_solved_at(double w, double speed) const
   // aftmost strip, the nearest section solved.
   SectionAtG t{0, 0, 0, 0, 0, 0, 0, 0};
   if (transom_ >= 0 && set.solutions[transom_]) t = at_g(set.solutions[transom_]->coefficients(), cog_.z());
-  out.added_mass(0, 0) = options_.surge_added_mass_fraction * displaced_mass_;
+  out.added_mass(surge, surge) = options_.surge_added_mass_fraction * displaced_mass_;
   assemble_radiation(s, t, x_aft_ - cog_.x(), speed, w, out.added_mass, out.damping);
   return out;
 }
@@ -418,7 +426,7 @@ Matrix6d infinite_frequency_added_mass(const std::vector<Strip>& strips, const S
     return strips[i].section.empty() ? nullptr : &limit[i];
   });
   Matrix6d a = Matrix6d::Zero(), b = Matrix6d::Zero();
-  a(0, 0) = options.surge_added_mass_fraction * displaced_mass;
+  a(surge, surge) = options.surge_added_mass_fraction * displaced_mass;
   assemble_radiation(s, SectionAtG{0, 0, 0, 0, 0, 0, 0, 0}, 0.0, 0.0, 1.0, a, b);
   return a;
 }
@@ -469,17 +477,17 @@ WaveExcitation StripTheory::excitation_solved_at(double wave_frequency, double h
                                             : set.solutions[i]->wave_force_at_speed(heading_rad, wave_frequency);
     const cd fk4 = f.froude_krylov[2] + zg * f.froude_krylov[0];
     const cd h4 = f.diffraction[2] + zg * f.diffraction[0];
-    out.froude_krylov(1) += f.froude_krylov[0] * w0;
-    out.froude_krylov(2) += f.froude_krylov[1] * w0;
-    out.froude_krylov(3) += fk4 * w0;
-    out.froude_krylov(4) -= f.froude_krylov[1] * wxi;
-    out.froude_krylov(5) += f.froude_krylov[0] * wxi;
+    out.froude_krylov(sway) += f.froude_krylov[0] * w0;
+    out.froude_krylov(heave) += f.froude_krylov[1] * w0;
+    out.froude_krylov(roll) += fk4 * w0;
+    out.froude_krylov(pitch) -= f.froude_krylov[1] * wxi;
+    out.froude_krylov(yaw) += f.froude_krylov[0] * wxi;
     const cd h2 = f.diffraction[0] * w0, h3 = f.diffraction[1] * w0;
-    out.diffraction(1) += h2;
-    out.diffraction(2) += h3;
-    out.diffraction(3) += h4 * w0;
-    out.diffraction(4) -= f.diffraction[1] * wxi;
-    out.diffraction(5) += f.diffraction[0] * wxi;
+    out.diffraction(sway) += h2;
+    out.diffraction(heave) += h3;
+    out.diffraction(roll) += h4 * w0;
+    out.diffraction(pitch) -= f.diffraction[1] * wxi;
+    out.diffraction(yaw) += f.diffraction[0] * wxi;
     h2_sum += h2;
     h3_sum += h3;
     // Surge: the incident pressure gradient dp/dx = -i k cos(beta) p over the
@@ -487,31 +495,31 @@ WaveExcitation StripTheory::excitation_solved_at(double wave_frequency, double h
     // in finite depth, wave/dispersion.hpp), times (1 + a11/M) for the Morison
     // diffraction part (StripTheoryOptions).
     const cd fk1 = I * k * cb * rg * s.section.area * pressure_depth_factor(k, s.section.centroid.y(), env_) * w0;
-    out.froude_krylov(0) += fk1;
-    out.diffraction(0) += options_.surge_added_mass_fraction * fk1;
+    out.froude_krylov(surge) += fk1;
+    out.diffraction(surge) += options_.surge_added_mass_fraction * fk1;
     // Its moment about G, (r x F)_y = (z_c - z_G) F1: in long waves it turns the
     // pitch moment into the wave slope times the whole C55, rho g (I_L + V (z_B - z_G)).
     const double arm = s.section.centroid.y() - zg;
-    out.froude_krylov(4) += arm * fk1;
-    out.diffraction(4) += arm * options_.surge_added_mass_fraction * fk1;
+    out.froude_krylov(pitch) += arm * fk1;
+    out.diffraction(pitch) += arm * options_.surge_added_mass_fraction * fk1;
   }
   if (speed != 0.0) {
     // STF eqs. 38-41: the forward-speed parts of the diffraction, -U/(i omega_e)
     // int h3 in pitch and +U/(i omega_e) int h2 in yaw, plus the transom terms.
     const cd u = speed / (I * w);
-    out.diffraction(4) -= u * h3_sum;
-    out.diffraction(5) += u * h2_sum;
+    out.diffraction(pitch) -= u * h3_sum;
+    out.diffraction(yaw) += u * h2_sum;
     if (transom_ >= 0 && set.solutions[transom_]) {
       const SectionWaveForce f = set.solutions[transom_]->wave_force_at_speed(heading_rad, wave_frequency);
       const cd phase = std::exp(-I * k * x_aft_ * cb);
       const double xa = x_aft_ - cog_.x();
       const cd h2 = f.diffraction[0] * phase, h3 = f.diffraction[1] * phase;
       const cd h4 = (f.diffraction[2] + zg * f.diffraction[0]) * phase;
-      out.diffraction(1) += u * h2;
-      out.diffraction(2) += u * h3;
-      out.diffraction(3) += u * h4;
-      out.diffraction(4) -= u * xa * h3;
-      out.diffraction(5) += u * xa * h2;
+      out.diffraction(sway) += u * h2;
+      out.diffraction(heave) += u * h3;
+      out.diffraction(roll) += u * h4;
+      out.diffraction(pitch) -= u * xa * h3;
+      out.diffraction(yaw) += u * xa * h2;
     }
   }
   return out;
