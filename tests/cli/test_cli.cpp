@@ -930,5 +930,39 @@ TEST(CliSection, FiniteDepth) {
   EXPECT_TRUE(contains(half.err, "closefit")) << half.err;
 }
 
+// The North Sea barge case in 12 m of water (three drafts): the run goes
+// through (close-fit in finite depth), the heave natural period grows (the
+// added mass of a hull near the bottom), and the mean forces, whose formulas
+// are deep-water ones, are absent with a warning in the JSON and on stderr;
+// the response runs without them.
+TEST(CliFiniteDepth, BargeCaseRunsAndSaysWhatItLeavesOut) {
+  const TempDir dir;
+  std::string yaml = slurp(barge_case);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  replace("environment: {rho: 1025, g: 9.81}", "environment: {rho: 1025, g: 9.81, depth: 12}");
+  replace("mesh: barge.stl", "mesh: " + (barge_case.parent_path() / "barge.stl").string());
+  replace("scatter: scatter-north-atlantic.csv",
+          "scatter: " + (barge_case.parent_path() / "scatter-north-atlantic.csv").string());
+  const fs::path shallow = dir / "barge-12m.yaml";
+  std::ofstream(shallow) << yaml;
+  const CliRun r = run({"rao", shallow.string(), "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const CliRun deep = run({"rao", barge_case.string(), "--format", "json"});
+  const nlohmann::json d = nlohmann::json::parse(deep.out);
+  EXPECT_GT(j.at("natural_modes").at("heave").at("natural_period").get<double>(),
+            1.05 * d.at("natural_modes").at("heave").at("natural_period").get<double>());
+  EXPECT_TRUE(j.at("mean_drift_force").empty());
+  ASSERT_EQ(j.at("mean_drift").at("warnings").size(), 1u);
+  EXPECT_TRUE(contains(r.err, j.at("mean_drift").at("warnings")[0].get<std::string>())) << r.err;
+  const CliRun sea = run({"response", shallow.string(), "--hs", "2", "--tp", "8"});
+  EXPECT_EQ(sea.exit_code, 0) << sea.err;
+  EXPECT_FALSE(contains(sea.out, "mean wave forces:"));
+}
+
 }  // namespace
 }  // namespace seastrip::cli

@@ -174,7 +174,7 @@ std::string response_text(const workflow::CaseRun& run, const workflow::CaseResp
           }
         }
         out += t.str();
-        {
+        if (!response.mean_forces.force.empty()) {
           // In kN; below a micronewton (a force this heading cannot have,
           // rounding noise) as 0.
           const MeanWaveForce& f = response.mean_forces.force[s][b];

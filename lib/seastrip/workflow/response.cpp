@@ -34,7 +34,9 @@ CaseResponse short_term_response(const CaseRun& run, const SeaState& sea) {
         out.exceedances[s][b].push_back(e);
       }
   }
-  out.mean_forces = mean_drift_in_sea(input, run.drift, sea);
+  // The mean forces in the sea, where the run has them (deep water) and the
+  // frequencies make an integral (two or more).
+  if (!run.drift.force.empty() && input.omega.size() >= 2) out.mean_forces = mean_drift_in_sea(input, run.drift, sea);
   out.warnings = run.warnings();
   out.warnings.insert(out.warnings.end(), r.warnings.begin(), r.warnings.end());
   // The mean forces this response carries: their warnings too.

@@ -31,7 +31,8 @@ struct CaseResponse {
   // The mean wave forces in this sea [N, N, N m] per speed and heading (mean
   // wave direction), from the run's regular-wave mean forces: 2 int S(omega)
   // F(omega) / zeta_a^2 d omega with the spreading (drift/sea.hpp). With viscous
-  // roll damping they use the regular-wave linearisation's motions.
+  // roll damping they use the regular-wave linearisation's motions. Empty
+  // where the run has no mean forces (finite depth) or a single frequency.
   MeanForceInSea mean_forces;  // Ochi's 0.093 sqrt(g L), L the waterline length [m/s]
 
   const ShortTermResponse& statistics() const noexcept { return linearised.response; }
