@@ -957,6 +957,7 @@ TEST(CliFiniteDepth, BargeCaseRunsAndSaysWhatItLeavesOut) {
   EXPECT_GT(j.at("natural_modes").at("heave").at("natural_period").get<double>(),
             1.05 * d.at("natural_modes").at("heave").at("natural_period").get<double>());
   EXPECT_TRUE(j.at("mean_drift_force").empty());
+  EXPECT_EQ(j.at("numerics").at("strip_spacing"), "uniform");  // recorded in finite depth too
   ASSERT_EQ(j.at("mean_drift").at("warnings").size(), 1u);
   EXPECT_TRUE(contains(r.err, j.at("mean_drift").at("warnings")[0].get<std::string>())) << r.err;
   const CliRun sea = run({"response", shallow.string(), "--hs", "2", "--tp", "8"});

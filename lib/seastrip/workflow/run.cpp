@@ -20,20 +20,20 @@ CaseRun run_prepared_case(PreparedCase prepared, const Progress& progress) {
   run.input = seakeeping_input(run.prepared);
   const AnalysisOptions& analysis = run.prepared.case_file.analysis;
   run.model = make_section_model(analysis.method, analysis.numerics.section);
-  if (!run.input.environment.deep_water()) {
+  if (run.input.environment.deep_water()) {
+    // One StripTheory for the run and the mean forces: they reuse its cached
+    // sections (about 1.5% more time; docs/performance.md#bench_drift).
+    SeakeepingWithMeanDrift both = run_seakeeping_with_mean_drift(run.input, *run.model, {}, progress);
+    run.result = std::move(both.seakeeping);
+    run.drift = std::move(both.drift);
+  } else {
     // The mean-force formulas (drift/mean_drift.hpp) are deep-water ones: in
     // finite depth the run has none, and says so where they would be written.
     run.result = run_seakeeping(run.input, *run.model, progress);
     run.drift.warnings.push_back(fmt::format(
         "mean wave forces: not computed in water of finite depth ({:g} m); the drift module's formulas are for deep water",
         run.input.environment.depth));
-    return run;
   }
-  // One StripTheory for the run and the mean forces: they reuse its cached
-  // sections (about 1.5% more time; docs/performance.md#bench_drift).
-  SeakeepingWithMeanDrift both = run_seakeeping_with_mean_drift(run.input, *run.model, {}, progress);
-  run.result = std::move(both.seakeeping);
-  run.drift = std::move(both.drift);
   // The strip layout is the slicer's, which the engine does not see: beside the strip count.
   auto& record = run.result.numerics;
   auto count = std::find_if(record.begin(), record.end(), [](const NumericSetting& s) { return s.name == "strips"; });
