@@ -178,18 +178,14 @@ workflow::BargeJob barge_job(const BargeCommandOptions& o) {
 // form's roll damping ratio as extra linear roll damping; in heave they have
 // their own radiation damping, the closed form its --heave-damping-ratio.
 workflow::BargeComparison compare_with_strips(const BargeCommandOptions& o) {
+  // The same barge, water and modelling choices as the closed-form job.
+  const workflow::BargeJob job = barge_job(o);
   workflow::BargeComparisonInput in;
-  in.particulars.length = o.length;
-  in.particulars.breadth = o.breadth;
-  in.particulars.draft = o.draft;
-  in.particulars.kg = o.kg;
-  in.particulars.roll_gyration = o.roll_gyration;  // NaN: 0.35 B
-  in.particulars.depth = o.depth;                  // NaN: 1.5 T
-  in.heave_added_mass = ca_model(o.ca);
-  in.environment.rho = o.rho;
-  in.environment.g = o.g;
-  in.heave_damping_ratio = std::isnan(o.damping_ratio) ? o.heave_damping_ratio : o.damping_ratio;
-  in.roll_damping_ratio = std::isnan(o.damping_ratio) ? o.roll_damping_ratio : o.damping_ratio;
+  in.particulars = job.particulars;  // roll_gyration NaN: 0.35 B; depth NaN: 1.5 T
+  in.heave_added_mass = job.heave_added_mass;
+  in.environment = job.environment;
+  in.heave_damping_ratio = job.heave_damping_ratio;
+  in.roll_damping_ratio = job.roll_damping_ratio;
   return workflow::compare_barge_with_strips(in);
 }
 

@@ -92,6 +92,10 @@ BargeComparison compare_barge_with_strips(const BargeComparisonInput& in) {
 BargeEvaluation evaluate_barge(const BargeJob& job) {
   BargeParticulars p = job.particulars;
   if (std::isnan(p.roll_gyration)) p.roll_gyration = 0.35 * p.breadth;
+  // The closed forms are deep water (barge.hpp): only the job's rho and g carry over.
+  Environment env;
+  env.rho = job.environment.rho;
+  env.g = job.environment.g;
   BargeOptions bo;
   bo.heave_added_mass = job.heave_added_mass;
   switch (job.roll_added_inertia) {
@@ -104,18 +108,12 @@ BargeEvaluation evaluate_barge(const BargeJob& job) {
       // closed form of lewis.hpp: roll about the waterline point and the sway
       // coupling, moved to G by the barge module. The frequency-free limit suits
       // a model whose other added mass (heave, C_A) is frequency free too.
-      Environment env0;
-      env0.rho = job.environment.rho;
-      env0.g = job.environment.g;
-      const SectionCoefficients c = lewis_infinite_frequency(fit_lewis_form(p.breadth, p.draft, 1.0), env0);
+      const SectionCoefficients c = lewis_infinite_frequency(fit_lewis_form(p.breadth, p.draft, 1.0), env);
       bo.roll_added_inertia = RollAddedInertia::from_section(c.a44, c.a24, c.a22);
       break;
     }
     case RollAddedInertiaModel::total: bo.roll_added_inertia = RollAddedInertia::from_total(job.roll_added_value); break;
   }
-  Environment env;
-  env.rho = job.environment.rho;
-  env.g = job.environment.g;
   const Barge barge(p, bo, env);
 
   BargeEvaluation out;

@@ -21,14 +21,10 @@ ReportExtras report_extras(const CaseRun& run) {
     out.barge_note = fmt::format("Not applicable: {}", e.what());
   }
   if (const auto& ob = run.prepared.case_file.operability; ob && !ob->scatter.empty()) {
-    OperabilityJob job = operability_job(run.prepared.case_file);
-    CaseOperabilityResult r;
-    r.job = std::move(job);
-    r.viscous_roll_damping = run.input.roll_damping.viscous != ViscousRollDamping::none;
-    r.evaluated = evaluate_case_operability(run.input, run.result, r.job.scatter, ob->options);
-    r.warnings = r.evaluated.result.warnings;
-    out.warnings.insert(out.warnings.end(), r.warnings.begin(), r.warnings.end());
-    out.operability = std::move(r);
+    out.operability = evaluate_operability(run, operability_job(run.prepared.case_file));
+    // The run's warnings are in already; the evaluation's own follow.
+    const auto& own = out.operability->evaluated.result.warnings;
+    out.warnings.insert(out.warnings.end(), own.begin(), own.end());
   }
   return out;
 }
