@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SEASTRIP_BUILD_TESTS "Build the tests" ON)
 option(SEASTRIP_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(SEASTRIP_WERROR "Treat warnings as errors" OFF)
+option(SEASTRIP_BUILD_PYTHON "Build the Python package (pybind11) and its pytest suite" ON)
 
 # Every dependency is a Debian package (scripts/setup.sh); nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -40,6 +41,10 @@ if(SEASTRIP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(SEASTRIP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(SEASTRIP_BUILD_BENCHMARKS)

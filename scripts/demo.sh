@@ -30,3 +30,14 @@ echo
 echo "== seastrip report $case -o build/north-sea-barge-report.html"
 "$seastrip" report "$case" -o build/north-sea-barge-report.html
 echo "report written to build/north-sea-barge-report.html (one self-contained page: open it in any browser)"
+echo
+echo "== the same case from Python (import seastrip; Debian's /usr/bin/python3)"
+PYTHONPATH=build/release/python /usr/bin/python3 - "$case" <<'PY'
+import sys
+import seastrip
+case = seastrip.load_case(sys.argv[1])
+ds = seastrip.solve(case, sectional=False)
+roll = ds["seastrip_natural_period"].sel(seastrip_natural_mode="Roll")
+print(f"{case.name}: {ds.sizes['omega']} frequencies x {ds.sizes['wave_direction']} headings, "
+      f"roll natural period {float(roll):.2f} s")
+PY

@@ -16,6 +16,10 @@ packages=(
   nlohmann-json3-dev     # JSON output
   libnetcdf-dev          # NetCDF export (Capytaine-compatible datasets)
   chromium               # headless browser: the HTML report's rendering test
+  pybind11-dev python3-dev    # the Python package (built for Debian's /usr/bin/python3)
+  python3-numpy python3-xarray python3-netcdf4   # its arrays, datasets and netCDF reading
+  python3-dask python3-distributed               # sweeps on a Dask cluster
+  python3-pytest         # the Python tests
 )
 
 missing=()

@@ -195,14 +195,25 @@ TEST(NetCdf, CapytaineLayoutReadByTheCLibrary) {
     EXPECT_EQ(f.dim("radiating_dof"), 6u);
     EXPECT_EQ(f.dim("influenced_dof"), 6u);
     EXPECT_EQ(f.dim("complex"), 2u);
-    EXPECT_EQ(f.dim("section_x"), s == 0 ? 8u : 0u) << "sectional data with the zero-speed file only";
+    EXPECT_EQ(f.dim("section_x"), 8u) << "the zero-speed sectional data in every speed's file (they concatenate)";
+    EXPECT_EQ(f.dim("body"), 1u);
+    EXPECT_EQ(f.dim("space_coordinate"), 3u);
     const std::vector<std::string> labels{"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
     EXPECT_EQ(f.strings("radiating_dof"), labels);
     EXPECT_EQ(f.strings("influenced_dof"), labels);
     EXPECT_EQ(f.strings("complex"), (std::vector<std::string>{"re", "im"}));
     using Dims = std::vector<std::string>;
-    EXPECT_EQ(f.dims_of("added_mass"), (Dims{"omega", "radiating_dof", "influenced_dof"}));
-    EXPECT_EQ(f.dims_of("radiation_damping"), (Dims{"omega", "radiating_dof", "influenced_dof"}));
+    // At speed, Capytaine's forward-speed layout: per wave direction, at each
+    // wave's encounter frequency.
+    const Dims radiation_dims = s == 0 ? Dims{"omega", "radiating_dof", "influenced_dof"}
+                                       : Dims{"omega", "wave_direction", "radiating_dof", "influenced_dof"};
+    EXPECT_EQ(f.dims_of("added_mass"), radiation_dims);
+    EXPECT_EQ(f.dims_of("radiation_damping"), radiation_dims);
+    for (const char* v : {"period", "freq", "wavenumber", "wavelength"}) EXPECT_EQ(f.dims_of(v), (Dims{"omega"})) << v;
+    for (const char* v : {"encounter_omega", "encounter_wave_direction"})
+      EXPECT_EQ(f.dims_of(v), (Dims{"omega", "wave_direction"})) << v;
+    for (const char* v : {"rotation_center", "center_of_mass"})
+      EXPECT_EQ(f.dims_of(v), (Dims{"body", "space_coordinate"})) << v;
     for (const char* v : {"Froude_Krylov_force", "diffraction_force", "excitation_force"})
       EXPECT_EQ(f.dims_of(v), (Dims{"complex", "omega", "wave_direction", "influenced_dof"})) << v;
     EXPECT_EQ(f.dims_of("hydrostatic_stiffness"), (Dims{"influenced_dof", "radiating_dof"}));
@@ -212,8 +223,29 @@ TEST(NetCdf, CapytaineLayoutReadByTheCLibrary) {
     EXPECT_EQ(f.doubles("rho")[0], 1025.0);
     EXPECT_TRUE(std::isinf(f.doubles("water_depth")[0]));
     EXPECT_EQ(f.doubles("forward_speed")[0], db.speeds[s]);
-    EXPECT_EQ(f.text_attribute(f.var("added_mass"), "coordinates"), "g rho water_depth forward_speed");
+    // Every auxiliary coordinate whose dims are the variable's, as xarray lists them.
+    EXPECT_EQ(f.text_attribute(f.var("added_mass"), "coordinates"),
+              s == 0 ? "g rho water_depth forward_speed period freq wavenumber wavelength"
+                     : "g rho water_depth forward_speed period freq wavenumber wavelength encounter_omega "
+                       "encounter_wave_direction");
+    EXPECT_EQ(f.text_attribute(f.var("inertia_matrix"), "coordinates"), "g rho water_depth forward_speed");
+    EXPECT_EQ(f.text_attribute(NC_GLOBAL, "coordinates"), "rotation_center center_of_mass");
     EXPECT_EQ(f.text_attribute(f.var("wave_direction"), "units"), "rad");
+    EXPECT_EQ(f.text_attribute(f.var("omega"), "long_name"), "Angular frequency");
+    // One unit cannot describe a mixed translation/rotation matrix.
+    EXPECT_EQ(f.text_attribute(f.var("added_mass"), "units"), "");
+    EXPECT_NE(f.text_attribute(f.var("added_mass"), "units_per_dof").find("kg m^2"), std::string::npos);
+    EXPECT_EQ(f.text_attribute(f.var("section_a33"), "units"), "kg/m");
+    const auto period = f.doubles("period"), encounter = f.doubles("encounter_omega");
+    const auto direction = f.doubles("encounter_wave_direction");
+    for (std::size_t w = 0; w < 4; ++w) {
+      EXPECT_EQ(period[w], 2.0 * std::numbers::pi / db.omega[w]);
+      for (std::size_t beta = 0; beta < 3; ++beta) {
+        EXPECT_EQ(encounter[w * 3 + beta], db.encounter_radiation[s][beta][w].solved_frequency);
+        EXPECT_EQ(direction[w * 3 + beta],
+                  db.headings[beta] + (db.encounter_frequency[s][beta][w] < 0.0 ? std::numbers::pi : 0.0));
+      }
+    }
     EXPECT_EQ(f.doubles("omega"), db.omega);
     EXPECT_EQ(f.doubles("wave_direction"), db.headings);
 
@@ -221,14 +253,23 @@ TEST(NetCdf, CapytaineLayoutReadByTheCLibrary) {
     // matrix is not symmetric (A35 != A53), so a transposition would show.
     const auto a = f.doubles("added_mass"), b = f.doubles("radiation_damping");
     if (s == 1) {
-      EXPECT_GT(std::abs(db.added_mass[1][2](2, 4) - db.added_mass[1][2](4, 2)), 1.0);
+      EXPECT_GT(std::abs(db.encounter_radiation[1][0][2].added_mass(2, 4) -
+                         db.encounter_radiation[1][0][2].added_mass(4, 2)), 1.0);
     }
     for (std::size_t w = 0; w < 4; ++w)
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j) {
-          const std::size_t k = w * 36 + static_cast<std::size_t>(6 * j + i);
-          EXPECT_EQ(a[k], db.added_mass[s][w](i, j));
-          EXPECT_EQ(b[k], db.damping[s][w](i, j));
+          if (s == 0) {
+            const std::size_t k = w * 36 + static_cast<std::size_t>(6 * j + i);
+            EXPECT_EQ(a[k], db.added_mass[s][w](i, j));
+            EXPECT_EQ(b[k], db.damping[s][w](i, j));
+          } else {
+            for (std::size_t beta = 0; beta < 3; ++beta) {
+              const std::size_t k = (w * 3 + beta) * 36 + static_cast<std::size_t>(6 * j + i);
+              EXPECT_EQ(a[k], db.encounter_radiation[s][beta][w].added_mass(i, j));
+              EXPECT_EQ(b[k], db.encounter_radiation[s][beta][w].damping(i, j));
+            }
+          }
         }
     // Phasors in e^{-i omega t}: Re as ours, Im of the opposite sign.
     const auto x = f.doubles("excitation_force"), fk = f.doubles("Froude_Krylov_force"), rao = f.doubles("seastrip_rao");

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <numbers>
 #include <string>
+#include <yaml-cpp/yaml.h>
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/geometry/parametric.hpp"
@@ -601,6 +602,51 @@ TEST_F(PreparedBox, ValidCaseGivesTheBox) {
   const PreparedCase pc = prepare("{draft: 5, kg: 5}");
   EXPECT_NEAR(pc.from_mesh.volume, 10000.0, 1e-6);
   EXPECT_TRUE(pc.hull.report.closed());
+}
+
+// ------------------------------------------------------------- overrides
+// What a front end (the Python package) puts over a case: dotted keys with
+// YAML values, read as if they were in the file.
+
+TEST(CaseOverrides, SetAValueAndMakeTheMappingsOnTheWay) {
+  const CaseFile c = parse_case(minimal, "c.yaml",
+                                {{"loading.draft", YAML::Node(4.2)},
+                                 {"analysis.numerics.panels", YAML::Node(48)},
+                                 {"analysis.headings_deg", YAML::Load("[90, 180]")}});
+  EXPECT_EQ(c.loading.draft, 4.2);
+  EXPECT_EQ(c.loading.kg, 5.0) << "the file's other keys stay";
+  EXPECT_EQ(c.analysis.headings_deg, (std::vector<double>{90.0, 180.0}));
+  // A later override wins.
+  EXPECT_EQ(parse_case(minimal, "c.yaml", {{"loading.kg", YAML::Node(6.0)}, {"loading.kg", YAML::Node(7.0)}}).loading.kg,
+            7.0);
+}
+
+TEST(CaseOverrides, ACaseFromOverridesAlone) {
+  YAML::Node hull(YAML::NodeType::Map);
+  hull["mesh"] = "box.stl";
+  const CaseFile c = parse_case("", "/d/case.yaml", {{"hull", hull}, {"loading", YAML::Load("{draft: 5, kg: 5}")}});
+  EXPECT_EQ(c.hull.mesh, std::filesystem::path("/d/box.stl"));
+  EXPECT_EQ(c.loading.draft, 5.0);
+}
+
+TEST(CaseOverrides, BadOverridesNameTheKey) {
+  // Checked like the file: the message names the key, and no line (the value has none).
+  try {
+    (void)parse_case(minimal, "c.yaml", {{"loading.draft", YAML::Node(-1.0)}});
+    FAIL() << "a negative draft was accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "loading.draft")) << e.what();
+    EXPECT_TRUE(e.location().empty()) << e.location();
+  }
+  try {
+    (void)parse_case(minimal, "c.yaml", {{"loading.draft.value", YAML::Node(1.0)}});
+    FAIL() << "a key below a number was accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "'loading.draft' is not a mapping")) << e.what();
+  }
+  EXPECT_THROW((void)parse_case(minimal, "c.yaml", {{"loading..kg", YAML::Node(1.0)}}), InputError);
+  EXPECT_THROW((void)parse_case(minimal, "c.yaml", {{"", YAML::Node(1.0)}}), InputError);
+  EXPECT_THROW((void)parse_case(minimal, "c.yaml", {{"loading.draught", YAML::Node(1.0)}}), InputError);
 }
 
 }  // namespace

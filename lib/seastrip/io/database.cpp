@@ -62,6 +62,13 @@ HydroDatabase make_database(const SeakeepingInput& input, const SeakeepingResult
   db.excitation.assign(ns, empty);
   db.rao.assign(ns, empty);
   db.encounter_frequency.assign(ns, std::vector<std::vector<double>>(nb, std::vector<double>(nw)));
+  db.natural_periods = {result.heave.period, result.roll.period, result.pitch.period};
+  // A made-up result may leave the per-wave radiation out; then it is the
+  // frequency grid's (exact at zero speed).
+  const bool per_wave = result.encounter_radiation.size() == ns;
+  db.encounter_radiation.assign(ns, std::vector<std::vector<RadiationMatrices>>(nb, std::vector<RadiationMatrices>(nw)));
+  const bool viscous = result.roll_linearisation.size() == ns;
+  if (viscous) db.viscous_roll_damping.assign(ns, std::vector<std::vector<double>>(nb, std::vector<double>(nw, 0.0)));
   for (std::size_t s = 0; s < ns; ++s) {
     check_shape(result.radiation[s], nw, "radiation[speed]");
     check_shape(result.excitation[s], nb, "excitation[speed]");
@@ -79,6 +86,14 @@ HydroDatabase make_database(const SeakeepingInput& input, const SeakeepingResult
         db.diffraction[s][b][w] = x.diffraction;
         db.excitation[s][b][w] = x.total();
         db.rao[s][b][w] = result.motion[s][b][w];
+        if (per_wave) {
+          check_shape(result.encounter_radiation[s], nb, "encounter_radiation[speed]");
+          check_shape(result.encounter_radiation[s][b], nw, "encounter_radiation[speed][heading]");
+          db.encounter_radiation[s][b][w] = result.encounter_radiation[s][b][w];
+        } else {
+          db.encounter_radiation[s][b][w] = result.radiation[s][w];
+        }
+        if (viscous) db.viscous_roll_damping[s][b][w] = result.roll_linearisation[s][b][w].viscous_damping;
         // A made-up result may leave the encounter frequencies out: they follow
         // from omega, beta and U (seed eq. 3.29) in deep water.
         const bool given = s < result.encounter_frequency.size() && b < result.encounter_frequency[s].size() &&

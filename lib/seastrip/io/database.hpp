@@ -72,6 +72,17 @@ struct HydroDatabase {
   // finite-frequency estimate. Empty when no section model was given.
   std::optional<Matrix6d> added_mass_infinite_frequency;
 
+  // [speed][heading][omega]: A and B at the frequency the equations of motion
+  // of that wave were solved at (RadiationMatrices::solved_frequency: |omega_e|,
+  // raised to the strip-theory minimum), what a forward-speed RAO is rebuilt
+  // from. At zero speed the same as added_mass/damping[speed][omega].
+  std::vector<std::vector<std::vector<RadiationMatrices>>> encounter_radiation;
+  // [speed][heading][omega]: the equivalent linear viscous roll damping added
+  // to B44 for that wave [N m s/rad]; empty without viscous roll damping.
+  std::vector<std::vector<std::vector<double>>> viscous_roll_damping;
+  // Zero-speed natural periods of heave, roll and pitch [s] (0: no restoring).
+  std::array<double, 3> natural_periods{};
+
   // [speed][heading][omega], per unit wave amplitude.
   std::vector<std::vector<std::vector<double>>> encounter_frequency;
   std::vector<std::vector<std::vector<Vector6cd>>> froude_krylov, diffraction, excitation;

@@ -3,15 +3,18 @@
 
 #include <netcdf.h>
 
+#include <algorithm>
 #include <array>
 #include <complex>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <random>
 #include <string>
 #include <system_error>
 #include <variant>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/io/capytaine_dataset.hpp"
 #include "seastrip/io/staged_files.hpp"
 
 namespace seastrip::io {
@@ -51,7 +54,6 @@ class Dataset {
     check(nc_put_att_text(id_, var, name, value.size(), value.c_str()), name);
   }
   void put(int var, const std::vector<double>& values) { check(nc_put_var_double(id_, var, values.data()), "put"); }
-  void put(int var, double value) { check(nc_put_var_double(id_, var, &value), "put"); }
   void put_strings(int var, const std::vector<const char*>& values) {
     std::vector<const char*> v = values;
     check(nc_put_var_string(id_, var, v.data()), "put strings");
@@ -69,176 +71,78 @@ class Dataset {
   std::string target_;
 };
 
-// Real and imaginary parts of e^{-i omega t} amplitudes, complex dim first
-// (Capytaine's separate_complex_values): [re|im][omega][beta][dof].
-std::vector<double> conjugated(const std::vector<std::vector<Vector6cd>>& x, std::size_t nw, std::size_t nb) {
-  std::vector<double> out(2 * nw * nb * 6);
-  for (std::size_t w = 0; w < nw; ++w)
-    for (std::size_t b = 0; b < nb; ++b)
-      for (std::size_t i = 0; i < 6; ++i) {
-        const std::complex<double> c = std::conj(x[b][w](static_cast<Eigen::Index>(i)));
-        out[((0 * nw + w) * nb + b) * 6 + i] = c.real();
-        out[((1 * nw + w) * nb + b) * 6 + i] = c.imag();
-      }
-  return out;
+// One attribute of `var` (NC_GLOBAL for the dataset's), typed as given.
+void put_attribute(Dataset& f, int var, const Attribute& a) {
+  const char* name = a.name.c_str();
+  if (const std::string* text = std::get_if<std::string>(&a.value)) {
+    f.text(var, name, *text);
+  } else if (const double* d = std::get_if<double>(&a.value)) {
+    f.check(nc_put_att_double(f.id(), var, name, NC_DOUBLE, 1, d), name);
+  } else if (const int* i = std::get_if<int>(&a.value)) {
+    f.check(nc_put_att_int(f.id(), var, name, NC_INT, 1, i), name);
+  } else {
+    const auto& v = std::get<std::vector<double>>(a.value);
+    f.check(nc_put_att_double(f.id(), var, name, NC_DOUBLE, v.size(), v.data()), name);
+  }
 }
 
-// [influenced i][radiating j] = m(i, j)
-std::vector<double> row_major(const Matrix6d& m) {
-  std::vector<double> out(36);
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) out[static_cast<std::size_t>(6 * i + j)] = m(i, j);
-  return out;
-}
-
-void write_one(const fs::path& tmp, const fs::path& target, const HydroDatabase& db, std::size_t s) {
-  const std::size_t nw = db.omega.size(), nb = db.headings.size();
-  const bool zero_speed = db.speeds[s] == 0.0;
+// Defines and writes `ds` in the order its dimensions and variables were
+// added (labelled_dataset.hpp), each data variable with a `coordinates`
+// attribute naming its auxiliary coordinates after its own attributes, as
+// xarray writes them.
+void write_one(const fs::path& tmp, const fs::path& target, const LabelledDataset& ds) {
   Dataset f(tmp, target.string());
-  const int d_omega = f.dim("omega", nw), d_beta = f.dim("wave_direction", nb), d_rad = f.dim("radiating_dof", 6),
-            d_inf = f.dim("influenced_dof", 6), d_complex = f.dim("complex", 2);
-  const int v_omega = f.var("omega", NC_DOUBLE, {d_omega});
-  f.text(v_omega, "long_name", "Radial frequency");
-  f.text(v_omega, "units", "rad/s");
-  const int v_beta = f.var("wave_direction", NC_DOUBLE, {d_beta});
-  f.text(v_beta, "long_name", "Wave direction");
-  f.text(v_beta, "units", "rad");
-  const int v_rad = f.var("radiating_dof", NC_STRING, {d_rad});
-  f.text(v_rad, "long_name", "Radiating DOF");
-  const int v_inf = f.var("influenced_dof", NC_STRING, {d_inf});
-  f.text(v_inf, "long_name", "Influenced DOF");
-  const int v_complex = f.var("complex", NC_STRING, {d_complex});
-  const std::string scalars = "g rho water_depth forward_speed";
-  std::array<int, 4> v_scalar{};
-  const std::array<const char*, 4> scalar_names{"g", "rho", "water_depth", "forward_speed"};
-  const std::array<const char*, 4> scalar_units{"m/s^2", "kg/m^3", "m", "m/s"};
-  for (std::size_t k = 0; k < 4; ++k) {
-    v_scalar[k] = f.var(scalar_names[k], NC_DOUBLE, {});
-    f.text(v_scalar[k], "units", scalar_units[k]);
-  }
-
-  auto data = [&](const char* name, std::vector<int> dims, const char* long_name, const char* units) {
-    const int v = f.var(name, NC_DOUBLE, std::move(dims));
-    f.text(v, "long_name", long_name);
-    f.text(v, "units", units);
-    f.text(v, "coordinates", scalars);
-    return v;
+  std::vector<int> dim_ids;
+  const auto& dims = ds.dimensions();
+  const auto& vars = ds.variables();
+  auto dim_id = [&](const std::string& name) {
+    for (std::size_t k = 0; k < dim_ids.size(); ++k)
+      if (dims[k].name == name) return dim_ids[k];
+    throw Error(fmt::format("dataset: dimension '{}' used before it was added", name));
   };
-  // Units of the rotational entries differ (kg m, kg m^2...); the attribute gives the translational ones.
-  const int v_a = data("added_mass", {d_omega, d_rad, d_inf}, "Added mass", "kg");
-  const int v_b = data("radiation_damping", {d_omega, d_rad, d_inf}, "Radiation damping", "kg/s");
-  const std::vector<int> wave_dims{d_complex, d_omega, d_beta, d_inf};
-  const int v_fk = data("Froude_Krylov_force", wave_dims, "Froude Krylov force", "N/m");
-  const int v_diff = data("diffraction_force", wave_dims, "Diffraction force", "N/m");
-  const int v_exc = data("excitation_force", wave_dims, "Excitation force", "N/m");
-  const int v_c = data("hydrostatic_stiffness", {d_inf, d_rad}, "Hydrostatic stiffness", "N/m");
-  const int v_m = data("inertia_matrix", {d_inf, d_rad}, "Inertia matrix", "kg");
-  const int v_rao = data("seastrip_rao", {d_complex, d_omega, d_beta, d_rad},
-                         "seastrip motion RAO at G per unit wave amplitude", "m/m");
-  const int v_we = data("seastrip_encounter_omega", {d_omega, d_beta}, "seastrip encounter frequency", "rad/s");
-  const int v_extra = data("seastrip_extra_damping", {d_inf, d_rad}, "seastrip linear viscous damping added to B", "kg/s");
-  int v_ainf = -1;
-  if (zero_speed && db.added_mass_infinite_frequency)
-    v_ainf = data("seastrip_added_mass_infinite_frequency", {d_rad, d_inf},
-                  "seastrip infinite-frequency added mass (strip integral of the section limit)", "kg");
-
-  const bool sectional = zero_speed && db.sectional && !db.sectional->x.empty();
-  int v_x = -1, v_dx = -1;
-  std::array<int, 12> v_sec{};
-  // a23, b23, a34, b34: the couplings of asymmetric sections (zero for symmetric ones).
-  const std::array<const char*, 12> sec_names{"section_a22", "section_b22", "section_a33", "section_b33",
-                                              "section_a44", "section_b44", "section_a24", "section_b24",
-                                              "section_a23", "section_b23", "section_a34", "section_b34"};
-  const std::array<const char*, 12> sec_units{"kg/m", "kg/(m s)", "kg/m", "kg/(m s)", "kg m", "kg m/s",
-                                              "kg",   "kg/s",     "kg/m", "kg/(m s)", "kg",   "kg/s"};
-  if (sectional) {
-    const int d_x = f.dim("section_x", db.sectional->x.size());
-    v_x = f.var("section_x", NC_DOUBLE, {d_x});
-    f.text(v_x, "long_name", "seastrip strip centre x (body frame)");
-    f.text(v_x, "units", "m");
-    v_dx = data("section_dx", {d_x}, "seastrip strip length", "m");
-    for (std::size_t k = 0; k < sec_names.size(); ++k)
-      v_sec[k] = data(sec_names[k], {d_omega, d_x}, "seastrip sectional coefficient about the waterline point", sec_units[k]);
-  }
-
-  f.text(NC_GLOBAL, "title", fmt::format("seastrip strip-theory results: {}", db.case_name));
-  f.text(NC_GLOBAL, "source", "seastrip (strip theory, Salvesen-Tuck-Faltinsen 1970)");
-  f.text(NC_GLOBAL, "seastrip_case", db.case_name);
-  f.text(NC_GLOBAL, "seastrip_method", db.method);
-  f.text(NC_GLOBAL, "seastrip_phase_convention",
-         "complex amplitudes for exp(-i omega t) as Capytaine's (seastrip's exp(+i omega t) values conjugated)");
-  f.text(NC_GLOBAL, "seastrip_reference_point",
-         "matrices and RAOs about G; G in the body frame (origin mid-length on the waterline, x forward, y to port, "
-         "z up) is seastrip_reference_point_xyz");
-  const double g_xyz[3] = {db.reference_point.x(), db.reference_point.y(), db.reference_point.z()};
-  f.check(nc_put_att_double(f.id(), NC_GLOBAL, "seastrip_reference_point_xyz", NC_DOUBLE, 3, g_xyz), "attribute");
-  const int strips = static_cast<int>(db.strip_count);
-  f.check(nc_put_att_int(f.id(), NC_GLOBAL, "seastrip_strips", NC_INT, 1, &strips), "attribute");
-  // The run's numerical settings, one attribute each, typed (netCDF has no
-  // boolean: true and false as text).
-  for (const NumericSetting& setting : db.numerics) {
-    const std::string name = "seastrip_numerics_" + setting.name;
-    if (const bool* b = std::get_if<bool>(&setting.value)) {
-      f.text(NC_GLOBAL, name.c_str(), *b ? "true" : "false");
-    } else if (const int* i = std::get_if<int>(&setting.value)) {
-      f.check(nc_put_att_int(f.id(), NC_GLOBAL, name.c_str(), NC_INT, 1, i), "attribute");
-    } else if (const double* d = std::get_if<double>(&setting.value)) {
-      f.check(nc_put_att_double(f.id(), NC_GLOBAL, name.c_str(), NC_DOUBLE, 1, d), "attribute");
-    } else {
-      f.text(NC_GLOBAL, name.c_str(), std::get<std::string>(setting.value));
+  std::vector<int> var_ids;
+  std::size_t next_dim = 0;
+  for (std::size_t v = 0; v <= vars.size(); ++v) {
+    for (; next_dim < dims.size() && dims[next_dim].variables_before <= v; ++next_dim)
+      dim_ids.push_back(f.dim(dims[next_dim].name.c_str(), dims[next_dim].size));
+    if (v == vars.size()) break;
+    const DatasetVariable& var = vars[v];
+    std::vector<int> ids;
+    for (const std::string& d : var.dims) ids.push_back(dim_id(d));
+    const bool strings = std::holds_alternative<std::vector<std::string>>(var.values);
+    const int id = f.var(var.name.c_str(), strings ? NC_STRING : NC_DOUBLE, std::move(ids));
+    for (const Attribute& a : var.attributes) put_attribute(f, id, a);
+    if (!var.coordinate && !ds.is_dimension(var.name)) {
+      const std::vector<std::string> coords = ds.coordinates_of(var);
+      if (!coords.empty()) f.text(id, "coordinates", fmt::format("{}", fmt::join(coords, " ")));
     }
+    var_ids.push_back(id);
   }
+  for (const Attribute& a : ds.attributes()) put_attribute(f, NC_GLOBAL, a);
+  // Auxiliary coordinates no data variable lists (their dimensions are in
+  // none, e.g. Capytaine's rotation_center) go into the global `coordinates`
+  // attribute, where xarray looks for them when it opens the file.
+  std::vector<std::string> unattached;
+  for (const DatasetVariable& c : vars) {
+    if (!c.coordinate) continue;
+    bool listed = false;
+    for (const DatasetVariable& v : vars) {
+      if (v.coordinate || ds.is_dimension(v.name)) continue;
+      const auto coords = ds.coordinates_of(v);
+      listed |= std::find(coords.begin(), coords.end(), c.name) != coords.end();
+    }
+    if (!listed) unattached.push_back(c.name);
+  }
+  if (!unattached.empty()) f.text(NC_GLOBAL, "coordinates", fmt::format("{}", fmt::join(unattached, " ")));
   f.end_definitions();
-
-  f.put(v_omega, db.omega);
-  f.put(v_beta, db.headings);
-  std::vector<const char*> labels;
-  for (const auto& l : kDofLabels) labels.push_back(l.data());
-  f.put_strings(v_rad, labels);
-  f.put_strings(v_inf, labels);
-  f.put_strings(v_complex, {"re", "im"});
-  f.put(v_scalar[0], db.environment.g);
-  f.put(v_scalar[1], db.environment.rho);
-  f.put(v_scalar[2], db.environment.depth);
-  f.put(v_scalar[3], db.speeds[s]);
-
-  std::vector<double> a(nw * 36), b(nw * 36);
-  for (std::size_t w = 0; w < nw; ++w)
-    for (int j = 0; j < 6; ++j)
-      for (int i = 0; i < 6; ++i) {
-        const std::size_t k = w * 36 + static_cast<std::size_t>(6 * j + i);  // [omega][radiating j][influenced i]
-        a[k] = db.added_mass[s][w](i, j);
-        b[k] = db.damping[s][w](i, j);
-      }
-  f.put(v_a, a);
-  f.put(v_b, b);
-  f.put(v_fk, conjugated(db.froude_krylov[s], nw, nb));
-  f.put(v_diff, conjugated(db.diffraction[s], nw, nb));
-  f.put(v_exc, conjugated(db.excitation[s], nw, nb));
-  f.put(v_rao, conjugated(db.rao[s], nw, nb));
-  f.put(v_c, row_major(db.stiffness));
-  f.put(v_m, row_major(db.mass_matrix));
-  f.put(v_extra, row_major(db.extra_damping));
-  if (v_ainf >= 0) f.put(v_ainf, row_major(db.added_mass_infinite_frequency->transpose()));
-  std::vector<double> we(nw * nb);
-  for (std::size_t w = 0; w < nw; ++w)
-    for (std::size_t k = 0; k < nb; ++k) we[w * nb + k] = db.encounter_frequency[s][k][w];
-  f.put(v_we, we);
-  if (sectional) {
-    const SectionalTable& t = *db.sectional;
-    f.put(v_x, t.x);
-    f.put(v_dx, t.length);
-    const std::size_t nx = t.x.size();
-    std::array<std::vector<double>, 12> c;
-    for (auto& v : c) v.resize(nw * nx);
-    for (std::size_t w = 0; w < nw; ++w)
-      for (std::size_t x = 0; x < nx; ++x) {
-        const SectionCoefficients& q = t.coefficients[w][x];
-        const std::array<double, 12> vals{q.a22, q.b22, q.a33, q.b33, q.a44, q.b44,
-                                          q.a24, q.b24, q.a23, q.b23, q.a34, q.b34};
-        for (std::size_t k = 0; k < vals.size(); ++k) c[k][w * nx + x] = vals[k];
-      }
-    for (std::size_t k = 0; k < c.size(); ++k) f.put(v_sec[k], c[k]);
+  for (std::size_t v = 0; v < vars.size(); ++v) {
+    if (const auto* numbers = std::get_if<std::vector<double>>(&vars[v].values)) {
+      f.put(var_ids[v], *numbers);
+    } else {
+      std::vector<const char*> labels;
+      for (const std::string& l : std::get<std::vector<std::string>>(vars[v].values)) labels.push_back(l.c_str());
+      f.put_strings(var_ids[v], labels);
+    }
   }
   f.close();
 }
@@ -263,7 +167,7 @@ std::vector<fs::path> write_netcdf(const fs::path& path, const HydroDatabase& db
   for (std::size_t s = 0; s < db.speeds.size(); ++s) {
     const fs::path target = netcdf_path(path, db, s);
     check_output_path(target);
-    write_one(files.stage_path(target), target, db, s);
+    write_one(files.stage_path(target), target, capytaine_dataset(db, s));
   }
   return files.commit();
 }

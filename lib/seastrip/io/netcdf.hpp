@@ -1,31 +1,8 @@
 #pragma once
-// A hydrodynamic database as a netCDF-4 file laid out as Capytaine's datasets
-// (capytaine.assemble_dataset + capytaine.io.xarray.separate_complex_values),
-// so Python opens it with xarray and Capytaine's own tools:
-//
-//   dims        omega, wave_direction [rad], radiating_dof, influenced_dof
-//               (labels Surge..Yaw), complex (labels re, im)
-//   variables   added_mass, radiation_damping         (omega, radiating_dof, influenced_dof)
-//               Froude_Krylov_force, diffraction_force,
-//               excitation_force                      (complex, omega, wave_direction, influenced_dof)
-//               hydrostatic_stiffness, inertia_matrix (influenced_dof, radiating_dof)
-//   scalars     g, rho, water_depth (inf for deep water), forward_speed
-//               (listed as coordinates of the data variables, as xarray writes
-//               Capytaine's scalar coordinates)
-//
-// added_mass[omega, j, i] is seastrip's A(i, j): the force in mode i (the
-// influenced dof) due to motion of mode j (the radiating dof).
-//
-// Phase: Capytaine writes complex amplitudes for e^{-i omega t}; seastrip's
-// are for e^{+i omega t} with the same incident wave, so every complex value is
-// conjugated, once, here (Re stays, Im changes sign).
-//
-// seastrip-only data under their own names: seastrip_rao (complex, omega,
-// wave_direction, radiating_dof; conjugated like the forces),
-// seastrip_encounter_omega (omega, wave_direction), seastrip_extra_damping,
-// seastrip_added_mass_infinite_frequency (zero speed only), and the sectional
-// coefficients section_a22 ... section_b24 (omega, section_x) with section_x
-// and section_dx [m] (zero speed only, about the waterline point).
+// A hydrodynamic database as netCDF-4 files, one per speed, each the
+// Capytaine-layout dataset of that speed (capytaine_dataset.hpp gives the
+// layout; the Python package returns the same datasets), so Python opens them
+// with xarray and Capytaine's own tools.
 //
 // One speed per file, as Capytaine's forward_speed is a scalar of a dataset:
 // with one speed the file is PATH itself; with several, PATH_U<speed>.nc

@@ -4,5 +4,4 @@
 # barge (the closed forms beside the strip engine).
 seastrip_module(workflow
   SOURCES case_file.cpp prepared_case.cpp run.cpp barge.cpp response.cpp operability.cpp report.cpp
-  DEPENDS seastrip_io seastrip_barge seastrip_drift
-  PRIVATE_DEPENDS yaml-cpp)
+  DEPENDS seastrip_io seastrip_barge seastrip_drift yaml-cpp)

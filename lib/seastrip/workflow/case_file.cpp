@@ -368,9 +368,37 @@ OperabilitySection operability_section(const Reader& r, const YAML::Node& op, co
   return s;
 }
 
+// Sets the dotted key of `o` in `root`, making the mappings on the way.
+// The value keeps no line of its own, so a message about it names the key.
+void apply_override(YAML::Node& root, const CaseOverride& o, const std::string& source) {
+  const auto fail = [&](const std::string& why) { throw InputError(source, "", fmt::format("{}: {}", o.key, why)); };
+  if (o.key.empty()) fail("an override needs a key (dotted, e.g. loading.draft)");
+  if (!root.IsMap()) fail("the case is not a mapping of keys");
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = o.key.find('.', start);
+    parts.push_back(o.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (parts.back().empty()) fail("empty part in the dotted key");
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  YAML::Node node = root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!node[parts[i]]) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = node[parts[i]];
+    if (!next.IsMap())
+      fail(fmt::format("cannot set it: '{}' is not a mapping of keys", fmt::join(parts.begin(), parts.begin() + static_cast<std::ptrdiff_t>(i) + 1, ".")));
+    node.reset(next);
+  }
+  node[parts.back()] = o.value;
+}
+
 }  // namespace
 
-CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source) {
+CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source) { return parse_case(yaml, source, {}); }
+
+CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source,
+                    const std::vector<CaseOverride>& overrides) {
   const Reader r(source.string());
   YAML::Node root;
   try {
@@ -378,6 +406,8 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
   } catch (const YAML::ParserException& e) {
     throw InputError(source.string(), fmt::format("line {}", e.mark.line + 1), "not valid YAML: " + e.msg);
   }
+  if (!overrides.empty() && (!root || root.IsNull())) root = YAML::Node(YAML::NodeType::Map);
+  for (const CaseOverride& o : overrides) apply_override(root, o, source.string());
   if (!root || root.IsNull()) throw InputError(source.string(), "", "the case file is empty");
   r.check_keys(root, "", {"name", "hull", "loading", "environment", "analysis", "points", "appendages", "operability"});
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/node/node.h>
+
 #include "seastrip/core/environment.hpp"
 #include "seastrip/geometry/hull.hpp"
 #include "seastrip/geometry/slicer.hpp"
@@ -77,7 +79,23 @@ struct CaseFile {
 };
 
 CaseFile read_case_file(const std::filesystem::path& path);
-// The same from text (for tests); `source` names it in messages.
+// The same from text; `source` names it in messages and relative hull paths
+// are read from its directory.
 CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source);
+
+// A value put over the case's own before it is read, by a front end (the
+// Python package's overrides and sweeps): a dotted key ("loading.draft",
+// "analysis.numerics.panels") and its value as a YAML node the front end
+// builds from its own types. Mappings on the way are made when absent; the
+// value is checked as the file's would be, and as a node made in code has no
+// line, a message about it names the key alone.
+struct CaseOverride {
+  std::string key;
+  YAML::Node value;
+};
+// The case text with `overrides` applied in order (a later one wins).
+// Empty text with overrides builds a case from them alone.
+CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source,
+                    const std::vector<CaseOverride>& overrides);
 
 }  // namespace seastrip::workflow

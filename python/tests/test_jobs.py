@@ -1,0 +1,56 @@
+"""The other jobs return what the CLI prints, number for number."""
+
+import json
+
+import pytest
+
+import seastrip
+
+
+def test_rao_response_and_operability_equal_the_cli_json(hulls, cli, tmp_path):
+    folder = hulls / "north-sea-barge"
+    text = (folder / "north-sea-barge.yaml").read_text()
+    # A shorter run of the same case, written as a file for the CLI (paths made absolute).
+    replaced = (text.replace("count: 93", "count: 15")
+                .replace("[180, 165, 150, 135, 120, 105, 90, 75, 60, 45, 30, 15, 0]", "[180, 90]")
+                .replace("mesh: barge.stl", f"mesh: {folder / 'barge.stl'}")
+                .replace("scatter: scatter-north-atlantic.csv", f"scatter: {folder / 'scatter-north-atlantic.csv'}"))
+    assert replaced.count(str(folder)) == 2 and "count: 15" in replaced and "[180, 90]" in replaced
+    short = tmp_path / "fewer.yaml"
+    short.write_text(replaced)
+    case = seastrip.load_case(short)
+    assert json.loads(cli("rao", short, "--format", "json").stdout) == seastrip.rao(case)
+    assert json.loads(cli("response", short, "--hs", 3, "--tp", 9, "--format", "json").stdout) == \
+        seastrip.response(case, hs=3, tp=9)
+    assert json.loads(cli("operability", short, "--format", "json").stdout) == seastrip.operability(case)
+
+
+def test_barge_closed_forms_equal_the_cli(cli):
+    py = seastrip.barge(length=91.44, breadth=27.43, draft=4.0, kg=6.7, roll_gyration=9.6, wave_height=2.0,
+                        wave_period=8.0)
+    js = json.loads(cli("barge", "--length", 91.44, "--breadth", 27.43, "--draft", 4.0, "--kg", 6.7,
+                        "--roll-gyration", 9.6, "--wave-height", 2.0, "--wave-period", 8.0, "--format", "json").stdout)
+    assert py == js
+    with pytest.raises(seastrip.InputError, match="breadth"):
+        seastrip.barge(length=10, breadth=-1, draft=1, kg=1)
+
+
+def test_response_checks_its_sea(hulls):
+    case = seastrip.load_case(hulls / "box-100x20x5" / "box-100x20x5.yaml")
+    with pytest.raises(seastrip.InputError, match="hs"):
+        seastrip.response(case, hs=-1, tp=8)
+    with pytest.raises(seastrip.InputError, match="spectrum"):
+        seastrip.response(case, hs=1, tp=8, spectrum="bretschneider")
+
+
+def test_export_writes_the_cli_files(hulls, cli, tmp_path):
+    yaml = hulls / "box-100x20x5" / "box-100x20x5.yaml"
+    case = seastrip.load_case(yaml)
+    written = seastrip.export(case, tmp_path / "py", format="wamit")
+    cli("export", yaml, "--format", "wamit", "-o", tmp_path / "cli")
+    assert len(written) == 5
+    for p in written:
+        suffix = p[len(str(tmp_path / "py")):]
+        assert open(p).read() == open(str(tmp_path / "cli") + suffix).read(), suffix
+    with pytest.raises(seastrip.InputError, match="format"):
+        seastrip.export(case, tmp_path / "x", format="hdf5")

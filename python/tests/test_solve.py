@@ -1,0 +1,147 @@
+"""solve(): the netCDF export's dataset, Capytaine's layout, at zero and forward speed."""
+
+import threading
+import time
+import warnings
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import seastrip
+
+
+def _box(hulls, **overrides):
+    return seastrip.load_case(hulls / "box-100x20x5" / "box-100x20x5.yaml", overrides)
+
+
+def _wigley_at_speed(hulls):
+    # Wigley I with its two forward speeds, a coarser grid and five headings
+    # (following to head seas), so that overtaking waves (omega_e < 0) occur.
+    return seastrip.load_case(hulls / "wigley-1" / "wigley-1.yaml", {
+        "analysis.omega": {"from": 2.0, "to": 14.0, "count": 13},
+        "analysis.headings_deg": [0, 45, 90, 135, 180],
+        "analysis.speeds": [0.0, 1.085],
+    })
+
+
+def test_solve_equals_the_cli_netcdf_export_bit_for_bit(hulls, cli, tmp_path):
+    case = _box(hulls)
+    ds = seastrip.solve(case)
+    path = tmp_path / "box.nc"
+    cli("export", hulls / "box-100x20x5" / "box-100x20x5.yaml", "--format", "netcdf", "-o", path)
+    with xr.open_dataset(path) as f:
+        f = seastrip.merge_complex_values(f.load())
+    assert set(f.data_vars) == set(ds.data_vars)
+    assert set(f.coords) <= set(ds.coords) | {"complex"}
+    for name in f.data_vars:
+        assert np.array_equal(f[name].values, ds[name].transpose(*f[name].dims).values), name
+    for name in f.coords:
+        if name in ds.coords:
+            assert np.array_equal(f[name].values, ds[name].values), name
+    for key, value in f.attrs.items():
+        if key != "seastrip_warnings":
+            assert np.all(ds.attrs[key] == value), key
+
+
+def test_capytaine_layout(hulls):
+    ds = seastrip.solve(_box(hulls), sectional=False)
+    assert ds["omega"].attrs["long_name"] == "Angular frequency"
+    for name in ("period", "freq", "wavenumber", "wavelength", "rotation_center", "center_of_mass", "body",
+                 "encounter_omega", "encounter_wave_direction", "g", "rho", "water_depth", "forward_speed"):
+        assert name in ds.coords, name
+    np.testing.assert_allclose(ds["period"], 2 * np.pi / ds["omega"], rtol=1e-15)
+    # Deep water: k = omega^2 / g.
+    np.testing.assert_allclose(ds["wavenumber"], ds["omega"] ** 2 / 9.81, rtol=1e-12)
+    assert "units" not in ds["added_mass"].attrs and "kg m^2" in ds["added_mass"].attrs["units_per_dof"]
+    assert ds["excitation_force"].dtype == complex
+
+
+def _capytaine_rao(ds):
+    """Capytaine's post_pro.rao_transfer_function and rao, written out (it is not a Debian package):
+    Z = -w^2 (M + A) - i w (B + B_extra) + C with w = encounter_omega when the dataset has it, x = Z^-1 X."""
+    w = ds.coords["encounter_omega"] if "encounter_omega" in ds.coords else ds.coords["omega"]
+    dissipation = ds["seastrip_extra_damping"]
+    if "seastrip_viscous_roll_damping" in ds:
+        roll = xr.zeros_like(ds["seastrip_extra_damping"]).where(
+            (ds.influenced_dof != "Roll") | (ds.radiating_dof != "Roll"), 1.0)
+        dissipation = dissipation + roll * ds["seastrip_viscous_roll_damping"]
+    Z = (-w ** 2 * (ds["inertia_matrix"] + ds["added_mass"]) - 1j * w * (ds["radiation_damping"] + dissipation)
+         + ds["hydrostatic_stiffness"])
+    Z, X = xr.broadcast(Z, ds["excitation_force"], exclude=["radiating_dof", "influenced_dof"])
+    Z = Z.transpose(..., "influenced_dof", "radiating_dof")
+    X = X.transpose(..., "influenced_dof")
+    x = np.linalg.solve(Z.values, X.values[..., np.newaxis])[..., 0]
+    dims = [d for d in Z.dims if d != "influenced_dof"]
+    return xr.DataArray(x, dims=dims, coords={d: Z.coords[d] for d in dims})
+
+
+def test_capytaine_rebuilds_the_rao_at_zero_speed(hulls):
+    ds = seastrip.solve(_box(hulls), sectional=False)
+    x = _capytaine_rao(ds)
+    ref = ds["seastrip_rao"].transpose(*x.dims)
+    assert float(abs(x - ref).max() / abs(ref).max()) < 1e-10
+
+
+def test_capytaine_rebuilds_the_rao_at_forward_speed(hulls):
+    ds = seastrip.solve(_wigley_at_speed(hulls), sectional=False)
+    assert "forward_speed" in ds.dims and ds.sizes["forward_speed"] == 2
+    assert (ds["seastrip_encounter_omega"] < 0).any(), "no overtaking waves: the test would not check them"
+    assert set(ds["added_mass"].dims) == {"forward_speed", "omega", "wave_direction", "radiating_dof",
+                                          "influenced_dof"}
+    for U in ds.forward_speed.values:
+        one = ds.sel(forward_speed=U)
+        x = _capytaine_rao(one)
+        ref = one["seastrip_rao"].transpose(*x.dims)
+        # Relative to each heading's largest motion (sway and yaw are zero in head seas).
+        err = abs(x - ref).max(dim=["omega", "radiating_dof"]) / abs(ref).max(dim=["omega", "radiating_dof"])
+        assert float(err.max()) < 1e-10, (U, err.values)
+    # Encounter direction: turned by pi where the waves overtake the ship.
+    overtaking = ds["seastrip_encounter_omega"] < 0
+    turned = ds["encounter_wave_direction"] - ds["wave_direction"]
+    np.testing.assert_allclose(turned.where(overtaking, 0.0), np.where(overtaking, np.pi, 0.0), atol=1e-15)
+
+
+def test_several_speeds_are_each_speeds_export(hulls, cli, tmp_path):
+    case = _wigley_at_speed(hulls)
+    ds = seastrip.solve(case, sectional=False)
+    single = seastrip.solve(case.with_overrides({"analysis.speeds": [1.085]}), sectional=False)
+    at = ds.sel(forward_speed=1.085)
+    for name in ("added_mass", "excitation_force", "seastrip_rao"):
+        assert np.array_equal(at[name].transpose(*single[name].dims).values, single[name].values), name
+
+
+def test_warnings_are_python_warnings_and_attributes(hulls):
+    # omega_e = omega - omega^2 U / g is zero at omega = g / U = 1.226 rad/s.
+    case = _box(hulls, **{"analysis.omega": {"from": 1.2, "to": 1.25, "count": 3}})
+    case = case.with_overrides({"analysis.speeds": [0.0, 8.0], "analysis.headings_deg": [0, 180]})
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        ds = seastrip.solve(case, sectional=False)
+    messages = [str(w.message) for w in caught if issubclass(w.category, seastrip.SeastripWarning)]
+    assert messages, "a box at 8 m/s in following seas meets low encounter frequencies: expected warnings"
+    assert ds.attrs["seastrip_warnings"] == messages
+
+
+def test_the_gil_is_released_during_a_solve(hulls):
+    case = _wigley_at_speed(hulls)
+    done = threading.Event()
+    thread = threading.Thread(target=lambda: (seastrip.solve(case, sectional=False), done.set()))
+    ticks = 0
+    thread.start()
+    start = time.perf_counter()
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0)
+    thread.join()
+    elapsed = time.perf_counter() - start
+    # With the GIL held for the whole solve this loop could not run at all.
+    assert elapsed < 0.05 or ticks > 100, (ticks, elapsed)
+
+
+def test_netcdf_round_trip_of_a_python_dataset(hulls, tmp_path):
+    ds = seastrip.solve(_box(hulls), sectional=False)
+    seastrip.to_netcdf(ds, tmp_path / "b.nc")
+    with xr.open_dataset(tmp_path / "b.nc") as f:
+        back = seastrip.merge_complex_values(f.load())
+    assert np.array_equal(back["seastrip_rao"].values, ds["seastrip_rao"].transpose(*back["seastrip_rao"].dims).values)
