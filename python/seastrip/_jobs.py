@@ -115,3 +115,14 @@ def barge(length: float, breadth: float, draft: float, kg: float, *, roll_gyrati
                    wave_height=wave_height, wave_period=wave_period, heading_deg=heading_deg, speed=speed,
                    heave_damping_ratio=heave_damping_ratio, roll_damping_ratio=roll_damping_ratio, rho=rho, g=g)
     return _seastrip.barge(options)
+
+
+def compare_barge(length: float, breadth: float, draft: float, kg: float, *, roll_gyration: Optional[float] = None,
+                  depth: Optional[float] = None, heave_damping_ratio: float = 0.10, roll_damping_ratio: float = 0.05,
+                  strips: int = 40, rho: float = 1025.0, g: float = 9.81) -> Dict[str, Any]:
+    """The closed forms beside half-circle, Lewis and close-fit strips on the same box (the CLI's
+    ``barge --compare --format json``)."""
+    options = dict(length=length, breadth=breadth, draft=draft, kg=kg, roll_gyration=roll_gyration, depth=depth,
+                   heave_damping_ratio=heave_damping_ratio, roll_damping_ratio=roll_damping_ratio, strips=strips,
+                   rho=rho, g=g)
+    return _seastrip.compare_barge(options)

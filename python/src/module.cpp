@@ -13,15 +13,15 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <cmath>
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
 #include <utility>
 #include <variant>
 #include <vector>
-#include <yaml-cpp/yaml.h>
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/io/capytaine_dataset.hpp"
@@ -66,7 +66,8 @@ YAML::Node to_yaml(const py::handle& value, const std::string& key) {
     return map;
   }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) || py::hasattr(value, "tolist")) {
-    const py::object items = py::hasattr(value, "tolist") ? value.attr("tolist")() : py::reinterpret_borrow<py::object>(value);
+    const py::object items =
+        py::hasattr(value, "tolist") ? value.attr("tolist")() : py::reinterpret_borrow<py::object>(value);
     if (py::isinstance<py::list>(items) || py::isinstance<py::tuple>(items)) {
       YAML::Node seq(YAML::NodeType::Sequence);
       std::size_t i = 0;
@@ -78,8 +79,9 @@ YAML::Node to_yaml(const py::handle& value, const std::string& key) {
   try {
     return YAML::Node(py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>());
   } catch (const py::error_already_set&) {
-    throw InputError("overrides", "", fmt::format("{}: cannot use a value of type {} in a case", key,
-                                                  py::str(py::type::of(value).attr("__name__")).cast<std::string>()));
+    throw InputError("overrides", "",
+                     fmt::format("{}: cannot use a value of type {} in a case", key,
+                                 py::str(py::type::of(value).attr("__name__")).cast<std::string>()));
   }
 }
 
@@ -103,9 +105,7 @@ CaseData case_data(const std::string& text, const std::string& source, const py:
 workflow::CaseFile parse(const CaseData& c) { return workflow::parse_case(c.text, c.source, c.overrides); }
 
 // ------------------------------------------------------------- results
-py::object json_value(const nlohmann::json& j) {
-  return py::module_::import("json").attr("loads")(j.dump());
-}
+py::object json_value(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 py::object attribute_value(const io::AttributeValue& v) {
   return std::visit(
@@ -134,8 +134,8 @@ py::dict raw_dataset(const io::LabelledDataset& ds) {
       values = py::cast(std::get<std::vector<std::string>>(v.values));
     py::dict attrs;
     for (const io::Attribute& a : v.attributes) attrs[py::str(a.name)] = attribute_value(a.value);
-    variables.append(py::make_tuple(v.name, py::tuple(py::cast(v.dims)), values, attrs,
-                                    v.coordinate || ds.is_dimension(v.name)));
+    variables.append(
+        py::make_tuple(v.name, py::tuple(py::cast(v.dims)), values, attrs, v.coordinate || ds.is_dimension(v.name)));
   }
   py::dict attrs;
   for (const io::Attribute& a : ds.attributes()) attrs[py::str(a.name)] = attribute_value(a.value);
@@ -153,10 +153,13 @@ workflow::CaseRun run(const CaseData& c) {
 }
 
 WaveSpectrum spectrum(const std::string& shape, double hs, double tp, double gamma) {
-  if (!(hs > 0.0) || !std::isfinite(hs)) throw InputError("sea", "hs", fmt::format("expected a positive wave height, got {}", hs));
-  if (!(tp > 0.0) || !std::isfinite(tp)) throw InputError("sea", "tp", fmt::format("expected a positive peak period, got {}", tp));
+  if (!(hs > 0.0) || !std::isfinite(hs))
+    throw InputError("sea", "hs", fmt::format("expected a positive wave height, got {}", hs));
+  if (!(tp > 0.0) || !std::isfinite(tp))
+    throw InputError("sea", "tp", fmt::format("expected a positive peak period, got {}", tp));
   if (shape == "jonswap") {
-    if (!(gamma >= 1.0 && gamma <= 20.0)) throw InputError("sea", "gamma", fmt::format("expected 1 to 20, got {}", gamma));
+    if (!(gamma >= 1.0 && gamma <= 20.0))
+      throw InputError("sea", "gamma", fmt::format("expected 1 to 20, got {}", gamma));
     return Jonswap(hs, tp, gamma);
   }
   if (shape == "pm") return PiersonMoskowitz{hs, tp};
@@ -184,10 +187,13 @@ PYBIND11_MODULE(_seastrip, m) {
     }
   });
 
-  m.def("check_case", [](const std::string& text, const std::string& source, const py::list& overrides) {
-    const CaseData c = case_data(text, source, overrides);
-    return parse(c).name;
-  }, "Reads a case (text, source path, overrides) as a file is read; returns its name.");
+  m.def(
+      "check_case",
+      [](const std::string& text, const std::string& source, const py::list& overrides) {
+        const CaseData c = case_data(text, source, overrides);
+        return parse(c).name;
+      },
+      "Reads a case (text, source path, overrides) as a file is read; returns its name.");
 
   m.def("hydrostatics", [](const std::string& text, const std::string& source, const py::list& overrides) {
     const CaseData c = case_data(text, source, overrides);
@@ -209,21 +215,24 @@ PYBIND11_MODULE(_seastrip, m) {
     return py::make_tuple(json_value(presentation::sections_json(*pc)), pc->warnings);
   });
 
-  m.def("solve", [](const std::string& text, const std::string& source, const py::list& overrides, bool sectional) {
-    const CaseData c = case_data(text, source, overrides);
-    std::vector<io::LabelledDataset> datasets;
-    std::vector<std::string> warnings;
-    {
-      py::gil_scoped_release release;
-      const workflow::CaseRun r = workflow::run_case(parse(c));
-      const io::HydroDatabase db = workflow::hydro_database(r, sectional);
-      for (std::size_t s = 0; s < db.speeds.size(); ++s) datasets.push_back(io::capytaine_dataset(db, s));
-      warnings = db.warnings;
-    }
-    py::list raw;
-    for (const auto& ds : datasets) raw.append(raw_dataset(ds));
-    return py::make_tuple(raw, warnings);
-  }, py::arg("text"), py::arg("source"), py::arg("overrides"), py::arg("sectional") = true);
+  m.def(
+      "solve",
+      [](const std::string& text, const std::string& source, const py::list& overrides, bool sectional) {
+        const CaseData c = case_data(text, source, overrides);
+        std::vector<io::LabelledDataset> datasets;
+        std::vector<std::string> warnings;
+        {
+          py::gil_scoped_release release;
+          const workflow::CaseRun r = workflow::run_case(parse(c));
+          const io::HydroDatabase db = workflow::hydro_database(r, sectional);
+          for (std::size_t s = 0; s < db.speeds.size(); ++s) datasets.push_back(io::capytaine_dataset(db, s));
+          warnings = db.warnings;
+        }
+        py::list raw;
+        for (const auto& ds : datasets) raw.append(raw_dataset(ds));
+        return py::make_tuple(raw, warnings);
+      },
+      py::arg("text"), py::arg("source"), py::arg("overrides"), py::arg("sectional") = true);
 
   m.def("rao", [](const std::string& text, const std::string& source, const py::list& overrides) {
     const CaseData c = case_data(text, source, overrides);
@@ -239,7 +248,8 @@ PYBIND11_MODULE(_seastrip, m) {
     SeaState sea;
     sea.spectrum = spectrum(shape, hs, tp, gamma);
     if (spreading > 0.0) sea.spreading = spreading;
-    if (!(duration > 0.0)) throw InputError("sea", "duration", fmt::format("expected a positive duration, got {}", duration));
+    if (!(duration > 0.0))
+      throw InputError("sea", "duration", fmt::format("expected a positive duration, got {}", duration));
     sea.duration = duration;
     std::optional<workflow::CaseRun> r;
     std::optional<workflow::CaseResponse> response;
@@ -251,20 +261,20 @@ PYBIND11_MODULE(_seastrip, m) {
     return py::make_tuple(json_value(presentation::response_json(*r, *response)), response->warnings);
   });
 
-  m.def("operability", [](const std::string& text, const std::string& source, const py::list& overrides,
-                          const std::string& scatter) {
-    const CaseData c = case_data(text, source, overrides);
-    std::optional<workflow::CaseRun> r;
-    std::optional<workflow::CaseOperabilityResult> result;
-    {
-      py::gil_scoped_release release;
-      const workflow::CaseFile file = parse(c);
-      workflow::OperabilityJob job = workflow::operability_job(file, scatter);
-      r = workflow::run_case(file);
-      result = workflow::evaluate_operability(*r, std::move(job));
-    }
-    return py::make_tuple(json_value(presentation::operability_json(*r, *result)), r->warnings());
-  });
+  m.def("operability",
+        [](const std::string& text, const std::string& source, const py::list& overrides, const std::string& scatter) {
+          const CaseData c = case_data(text, source, overrides);
+          std::optional<workflow::CaseRun> r;
+          std::optional<workflow::CaseOperabilityResult> result;
+          {
+            py::gil_scoped_release release;
+            const workflow::CaseFile file = parse(c);
+            workflow::OperabilityJob job = workflow::operability_job(file, scatter);
+            r = workflow::run_case(file);
+            result = workflow::evaluate_operability(*r, std::move(job));
+          }
+          return py::make_tuple(json_value(presentation::operability_json(*r, *result)), r->warnings());
+        });
 
   m.def("export", [](const std::string& text, const std::string& source, const py::list& overrides,
                      const std::string& format, const std::string& path, double wamit_length) {
@@ -285,58 +295,98 @@ PYBIND11_MODULE(_seastrip, m) {
       }
       const workflow::CaseRun r = workflow::run_prepared_case(std::move(pc));
       const io::HydroDatabase db = workflow::hydro_database(r, format == "netcdf");
-      if (format == "wamit") written = io::write_wamit(path, db, wamit_length);
-      else if (format == "netcdf") written = io::write_netcdf(path, db);
-      else written = io::write_csv(path, db);
+      if (format == "wamit")
+        written = io::write_wamit(path, db, wamit_length);
+      else if (format == "netcdf")
+        written = io::write_netcdf(path, db);
+      else
+        written = io::write_csv(path, db);
     }
     std::vector<std::string> out;
     for (const auto& p : written) out.push_back(p.string());
     return out;
   });
 
-  m.def("report", [](const std::string& text, const std::string& source, const py::list& overrides,
-                     const std::string& path) {
-    const CaseData c = case_data(text, source, overrides);
-    py::gil_scoped_release release;
-    io::check_output_path(path);
-    const workflow::CaseRun r = workflow::run_case(parse(c));
-    io::write_file_atomically(path, presentation::case_report_html(r, workflow::report_extras(r), std::nullopt,
-                                                                   "seastrip " SEASTRIP_VERSION " (Python)"));
-    return path;
-  });
+  m.def("report",
+        [](const std::string& text, const std::string& source, const py::list& overrides, const std::string& path) {
+          const CaseData c = case_data(text, source, overrides);
+          py::gil_scoped_release release;
+          io::check_output_path(path);
+          const workflow::CaseRun r = workflow::run_case(parse(c));
+          io::write_file_atomically(path, presentation::case_report_html(r, workflow::report_extras(r), std::nullopt,
+                                                                         "seastrip " SEASTRIP_VERSION " (Python)"));
+          return path;
+        });
 
-  m.def("barge", [](const py::dict& options) {
-    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-    const auto number = [&](const char* key, double fallback) {
-      return options.contains(key) && !options[key].is_none() ? options[key].cast<double>() : fallback;
-    };
-    workflow::BargeJob job;
-    job.particulars.length = number("length", nan);
-    job.particulars.breadth = number("breadth", nan);
-    job.particulars.draft = number("draft", nan);
-    job.particulars.kg = number("kg", nan);
-    job.particulars.roll_gyration = number("roll_gyration", nan);
-    job.particulars.depth = number("depth", nan);
-    for (const char* key : {"length", "breadth", "draft"})
-      if (!(number(key, nan) > 0.0)) throw InputError("barge", key, "expected a positive number [m]");
-    if (!std::isfinite(job.particulars.kg)) throw InputError("barge", "kg", "expected a number [m]");
-    job.environment.rho = number("rho", job.environment.rho);
-    job.environment.g = number("g", job.environment.g);
-    job.heave_damping_ratio = number("heave_damping_ratio", job.heave_damping_ratio);
-    job.roll_damping_ratio = number("roll_damping_ratio", job.roll_damping_ratio);
-    if (options.contains("wave_period") && !options["wave_period"].is_none()) {
-      workflow::BargeWave w;
-      w.period = number("wave_period", nan);
-      w.height = number("wave_height", 2.0);
-      w.heading_deg = number("heading_deg", nan);
-      w.speed = number("speed", 0.0);
-      if (!(w.period > 0.0)) throw InputError("barge", "wave_period", "expected a positive period [s]");
-      if (!(w.height >= 0.0)) throw InputError("barge", "wave_height", "expected a height >= 0 [m]");
-      job.wave = w;
-    }
-    py::gil_scoped_release release;
-    const workflow::BargeEvaluation e = workflow::evaluate_barge(job);
-    py::gil_scoped_acquire acquire;
-    return json_value(presentation::barge_json(e));
-  }, "The seed report's closed-form barge; options as keyword names of seastrip.barge.");
+  m.def(
+      "compare_barge",
+      [](const py::dict& options) {
+        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+        const auto number = [&](const char* key, double fallback) {
+          return options.contains(key) && !options[key].is_none() ? options[key].cast<double>() : fallback;
+        };
+        workflow::BargeComparisonInput in;
+        in.particulars.length = number("length", nan);
+        in.particulars.breadth = number("breadth", nan);
+        in.particulars.draft = number("draft", nan);
+        in.particulars.kg = number("kg", nan);
+        in.particulars.roll_gyration = number("roll_gyration", nan);
+        in.particulars.depth = number("depth", nan);
+        for (const char* key : {"length", "breadth", "draft"})
+          if (!(number(key, nan) > 0.0)) throw InputError("barge", key, "expected a positive number [m]");
+        if (!std::isfinite(in.particulars.kg)) throw InputError("barge", "kg", "expected a number [m]");
+        in.environment.rho = number("rho", in.environment.rho);
+        in.environment.g = number("g", in.environment.g);
+        in.heave_damping_ratio = number("heave_damping_ratio", in.heave_damping_ratio);
+        in.roll_damping_ratio = number("roll_damping_ratio", in.roll_damping_ratio);
+        const double strips = number("strips", in.strips);
+        if (!(strips >= 2 && strips <= 1000 && std::floor(strips) == strips))
+          throw InputError("barge", "strips", "expected a whole number from 2 to 1000");
+        in.strips = static_cast<int>(strips);
+        std::optional<workflow::BargeComparison> c;
+        {
+          py::gil_scoped_release release;
+          c = workflow::compare_barge_with_strips(in);
+        }
+        return json_value(presentation::barge_comparison_json(*c));
+      },
+      "The closed forms beside half-circle, Lewis and close-fit strips on the same box (`barge --compare`).");
+
+  m.def(
+      "barge",
+      [](const py::dict& options) {
+        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+        const auto number = [&](const char* key, double fallback) {
+          return options.contains(key) && !options[key].is_none() ? options[key].cast<double>() : fallback;
+        };
+        workflow::BargeJob job;
+        job.particulars.length = number("length", nan);
+        job.particulars.breadth = number("breadth", nan);
+        job.particulars.draft = number("draft", nan);
+        job.particulars.kg = number("kg", nan);
+        job.particulars.roll_gyration = number("roll_gyration", nan);
+        job.particulars.depth = number("depth", nan);
+        for (const char* key : {"length", "breadth", "draft"})
+          if (!(number(key, nan) > 0.0)) throw InputError("barge", key, "expected a positive number [m]");
+        if (!std::isfinite(job.particulars.kg)) throw InputError("barge", "kg", "expected a number [m]");
+        job.environment.rho = number("rho", job.environment.rho);
+        job.environment.g = number("g", job.environment.g);
+        job.heave_damping_ratio = number("heave_damping_ratio", job.heave_damping_ratio);
+        job.roll_damping_ratio = number("roll_damping_ratio", job.roll_damping_ratio);
+        if (options.contains("wave_period") && !options["wave_period"].is_none()) {
+          workflow::BargeWave w;
+          w.period = number("wave_period", nan);
+          w.height = number("wave_height", 2.0);
+          w.heading_deg = number("heading_deg", nan);
+          w.speed = number("speed", 0.0);
+          if (!(w.period > 0.0)) throw InputError("barge", "wave_period", "expected a positive period [s]");
+          if (!(w.height >= 0.0)) throw InputError("barge", "wave_height", "expected a height >= 0 [m]");
+          job.wave = w;
+        }
+        py::gil_scoped_release release;
+        const workflow::BargeEvaluation e = workflow::evaluate_barge(job);
+        py::gil_scoped_acquire acquire;
+        return json_value(presentation::barge_json(e));
+      },
+      "The seed report's closed-form barge; options as keyword names of seastrip.barge.");
 }

@@ -54,3 +54,10 @@ def test_export_writes_the_cli_files(hulls, cli, tmp_path):
         assert open(p).read() == open(str(tmp_path / "cli") + suffix).read(), suffix
     with pytest.raises(seastrip.InputError, match="format"):
         seastrip.export(case, tmp_path / "x", format="hdf5")
+
+
+def test_barge_comparison_equals_the_cli(cli):
+    py = seastrip.compare_barge(length=100, breadth=20, draft=5, kg=5)
+    js = json.loads(cli("barge", "--length", 100, "--breadth", 20, "--draft", 5, "--kg", 5, "--compare",
+                        "--format", "json").stdout)
+    assert py == js["compare"]  # the CLI prints the closed form's own document around it

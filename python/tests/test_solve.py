@@ -145,3 +145,18 @@ def test_netcdf_round_trip_of_a_python_dataset(hulls, tmp_path):
     with xr.open_dataset(tmp_path / "b.nc") as f:
         back = seastrip.merge_complex_values(f.load())
     assert np.array_equal(back["seastrip_rao"].values, ds["seastrip_rao"].transpose(*back["seastrip_rao"].dims).values)
+
+
+def test_mean_drift_force_is_the_rao_documents(hulls):
+    # Close-fit sections: their far-field waves give the sway drift (half-circle strips have none).
+    case = _box(hulls, **{"analysis.method": "closefit"})
+    ds = seastrip.solve(case, sectional=False)
+    doc = seastrip.rao(case)
+    force = np.asarray(doc["mean_drift_force"])  # [speed][heading][omega][surge, sway, yaw]
+    assert np.array_equal(ds["seastrip_mean_drift_force"].transpose("wave_direction", "omega", "seastrip_drift_dof"),
+                          force[0])
+    assert "Gerritsma" in ds["seastrip_mean_drift_force"].attrs["seastrip_method"] or \
+        "gerritsma" in ds["seastrip_mean_drift_force"].attrs["seastrip_method"]
+    # Beam seas on a long box: the sway drift pushes the box along the waves (+y for beta = 90 deg).
+    sway = ds["seastrip_mean_drift_force"].sel(wave_direction=np.pi / 2, seastrip_drift_dof="Sway")
+    assert float(sway.max()) > 0.0

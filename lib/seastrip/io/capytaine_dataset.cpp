@@ -1,10 +1,10 @@
 // The Capytaine-layout dataset of one speed; layout in capytaine_dataset.hpp.
 #include "seastrip/io/capytaine_dataset.hpp"
 
-#include <array>
-#include <complex>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <array>
+#include <complex>
 #include <numbers>
 #include <string>
 #include <variant>
@@ -34,9 +34,10 @@ std::vector<double> conjugated(const std::vector<std::vector<Vector6cd>>& x, std
 // damping), or of a six-vector (forces: N/m then N m/m; motions m/m then rad/m).
 // Written as `units_per_dof`, since one `units` cannot describe a mixed array.
 std::string matrix_units(const char* tt, const char* tr, const char* rr) {
-  return fmt::format("Surge..Heave x Surge..Heave: {}; Surge..Heave x Roll..Yaw and Roll..Yaw x Surge..Heave: {}; "
-                     "Roll..Yaw x Roll..Yaw: {}",
-                     tt, tr, rr);
+  return fmt::format(
+      "Surge..Heave x Surge..Heave: {}; Surge..Heave x Roll..Yaw and Roll..Yaw x Surge..Heave: {}; "
+      "Roll..Yaw x Roll..Yaw: {}",
+      tt, tr, rr);
 }
 std::string vector_units(const char* translation, const char* rotation) {
   return fmt::format("Surge, Sway, Heave: {}; Roll, Pitch, Yaw: {}", translation, rotation);
@@ -174,6 +175,18 @@ LabelledDataset capytaine_dataset(const HydroDatabase& db, std::size_t s) {
       for (std::size_t b = 0; b < nb; ++b) v[w * nb + b] = db.viscous_roll_damping[s][b][w];
     data("seastrip_viscous_roll_damping", {"omega", "wave_direction"}, std::move(v),
          "seastrip equivalent linear viscous roll damping added to B44 for this wave", "N m s/rad");
+  }
+  if (!db.mean_drift_force.empty()) {
+    ds.add_dimension("seastrip_drift_dof", 3);
+    ds.add("seastrip_drift_dof", {"seastrip_drift_dof"}, std::vector<std::string>{"Surge", "Sway", "Yaw"});
+    std::vector<double> f(nw * nb * 3);
+    for (std::size_t w = 0; w < nw; ++w)
+      for (std::size_t b = 0; b < nb; ++b)
+        for (std::size_t d = 0; d < 3; ++d) f[(w * nb + b) * 3 + d] = db.mean_drift_force[s][b][w][d];
+    data("seastrip_mean_drift_force", {"omega", "wave_direction", "seastrip_drift_dof"}, std::move(f),
+         "seastrip mean wave force per unit wave amplitude squared, body axes about G (surge at speed: -R_aw)",
+         "Surge, Sway: N/m^2; Yaw: N m/m^2")
+        .attribute("seastrip_method", db.mean_drift_method);
   }
   // Zero-speed quantities, in every speed's dataset so that they concatenate.
   ds.add_dimension("seastrip_natural_mode", 3);

@@ -80,6 +80,13 @@ struct HydroDatabase {
   // [speed][heading][omega]: the equivalent linear viscous roll damping added
   // to B44 for that wave [N m s/rad]; empty without viscous roll damping.
   std::vector<std::vector<std::vector<double>>> viscous_roll_damping;
+  // [speed][heading][omega]: the mean (second-order) wave force per unit wave
+  // amplitude squared in body axes about G: surge, sway [N/m^2], yaw
+  // [N m/m^2] (drift/mean_drift.hpp; surge at speed = -R_aw / zeta_a^2).
+  // Empty when the run has none (finite depth); `mean_drift_method` names
+  // the added-resistance method and the short-wave term.
+  std::vector<std::vector<std::vector<std::array<double, 3>>>> mean_drift_force;
+  std::string mean_drift_method;
   // Zero-speed natural periods of heave, roll and pitch [s] (0: no restoring).
   std::array<double, 3> natural_periods{};
 

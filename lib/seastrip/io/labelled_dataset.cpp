@@ -1,8 +1,8 @@
 // The labelled dataset; definitions in labelled_dataset.hpp.
 #include "seastrip/io/labelled_dataset.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 
 #include "seastrip/core/error.hpp"
 

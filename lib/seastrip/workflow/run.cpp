@@ -58,6 +58,17 @@ io::HydroDatabase hydro_database(const CaseRun& run, bool with_sectional) {
   db.case_name = pc.case_file.name;
   db.method = std::string(model.name());
   for (const auto& w : pc.warnings) db.warnings.push_back(w);
+  if (!run.drift.force.empty()) {
+    db.mean_drift_force.resize(run.drift.force.size());
+    for (std::size_t s = 0; s < run.drift.force.size(); ++s) {
+      db.mean_drift_force[s].resize(run.drift.force[s].size());
+      for (std::size_t b = 0; b < run.drift.force[s].size(); ++b)
+        for (const MeanWaveForce& f : run.drift.force[s][b]) db.mean_drift_force[s][b].push_back({f.surge, f.sway, f.yaw});
+    }
+    for (const auto& w : run.drift.warnings) db.warnings.push_back(w);
+    db.mean_drift_method = fmt::format("{}{}", to_string(run.drift.options.added_resistance),
+                                       run.drift.options.short_wave_correction ? " with Faltinsen's short-wave term" : "");
+  }
   db.added_mass_infinite_frequency = infinite_frequency_added_mass(
       input.strips, model, input.environment, input.hydrostatics.centre_of_gravity, input.hydrostatics.displacement_mass,
       input.strip_theory);
