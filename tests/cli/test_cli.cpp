@@ -967,3 +967,54 @@ TEST(CliFiniteDepth, BargeCaseRunsAndSaysWhatItLeavesOut) {
 
 }  // namespace
 }  // namespace seastrip::cli
+
+namespace seastrip::cli {
+namespace {
+
+// Every warning a run prints on stderr is also in its JSON (under `warnings`,
+// or under `mean_drift.warnings` for the mean forces' own): a hull built here
+// with a dome below its baseline (the datum warning) and a given mass 10% off
+// the displacement (the mass-balance warning), through every JSON subcommand.
+TEST(CliWarnings, EveryWarningOnStderrIsInTheJson) {
+  const TempDir dir;
+  std::string table = "seastrip-offsets 1\n";
+  for (const char* x : {"0", "30"}) table += std::string("station ") + x + "\n0 0\n0 5\n8 5\n";
+  for (const char* x : {"40", "60"}) table += std::string("station ") + x + "\n-2 0\n-2 1\n0 1\n0 5\n8 5\n";
+  for (const char* x : {"70", "100"}) table += std::string("station ") + x + "\n0 0\n0 5\n8 5\n";
+  dir.write("domed.offsets", table);
+  const fs::path c = dir.write("domed.yaml",
+                               "hull: {offsets: domed.offsets}\n"
+                               "loading: {draft: 6.0, kg: 4.0, mass: 5.6e6, gyration: {roll: 4, pitch: 25, yaw: 25}}\n"
+                               "analysis: {method: halfcircle, strips: 10, omega: [0.5, 1.0], headings_deg: [180, 90]}\n");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"hydrostatics", c.string()}, std::vector<std::string>{"sections", c.string()},
+        std::vector<std::string>{"coefficients", c.string()}, std::vector<std::string>{"rao", c.string()},
+        std::vector<std::string>{"response", c.string(), "--hs", "2", "--tp", "8"}}) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"--format", "json"});
+    const CliRun r = run(a);
+    SCOPED_TRACE(args[0]);
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    std::vector<std::string> in_json = j.at("warnings").get<std::vector<std::string>>();
+    if (j.contains("mean_drift"))
+      for (const auto& w : j["mean_drift"]["warnings"]) in_json.push_back(w.get<std::string>());
+    std::istringstream lines(r.err);
+    int printed = 0;
+    bool datum = false, mass = false;
+    for (std::string line; std::getline(lines, line);) {
+      ASSERT_EQ(line.rfind("warning: ", 0), 0u) << line;
+      const std::string w = line.substr(9);
+      ++printed;
+      datum |= contains(w, "below its baseline") || contains(w, "below z = 0 of the hull file");
+      mass |= contains(w, "mass");
+      EXPECT_NE(std::find(in_json.begin(), in_json.end(), w), in_json.end()) << "not in the JSON: " << w;
+    }
+    EXPECT_TRUE(datum) << r.err;
+    EXPECT_TRUE(mass) << r.err;
+    EXPECT_GE(printed, 2);
+  }
+}
+
+}  // namespace
+}  // namespace seastrip::cli

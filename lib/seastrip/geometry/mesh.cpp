@@ -298,8 +298,19 @@ MeshReport repair(TriangleMesh& mesh, const RepairOptions& options) {
   report.degenerate_triangles = remove_degenerate(mesh, 1e-14 * diag * diag);
   if (mesh.triangle_count() == 0) throw GeometryError("the mesh has only degenerate triangles");
   auto edges = edge_triangles(mesh);
-  for (const auto& [key, tris] : edges)
-    if (tris.size() > 2) ++report.non_manifold_edges;
+  for (const auto& [key, tris] : edges) {
+    if (tris.size() <= 2) continue;
+    ++report.non_manifold_edges;
+    // Where they are, for a message that points to them; the example is the
+    // lowest midpoint (the map's order is not deterministic).
+    const Eigen::Vector3d a = mesh.vertex(static_cast<int>(key >> 32)), b = mesh.vertex(static_cast<int>(key & 0xffffffffu));
+    const Eigen::Vector3d mid = 0.5 * (a + b);
+    if (report.non_manifold_extent.isEmpty() || mid.z() < report.non_manifold_example.z() ||
+        (mid.z() == report.non_manifold_example.z() && mid.x() < report.non_manifold_example.x()))
+      report.non_manifold_example = mid;
+    report.non_manifold_extent.extend(a);
+    report.non_manifold_extent.extend(b);
+  }
   report.flipped_triangles = orient(mesh, edges);
   report.open_boundaries = find_boundaries(mesh);
   report.closed_gaps = fill_small_gaps(mesh, report.open_boundaries, options.gap_tolerance * diag);

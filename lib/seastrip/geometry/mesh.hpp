@@ -58,6 +58,8 @@ struct MeshReport {
   Eigen::Index degenerate_triangles = 0;  // removed (repeated vertex or zero area)
   Eigen::Index flipped_triangles = 0;     // re-oriented to agree with their neighbours
   Eigen::Index non_manifold_edges = 0;    // edges shared by more than two triangles
+  Eigen::AlignedBox3d non_manifold_extent;  // bounding box of those edges (empty if none)
+  Eigen::Vector3d non_manifold_example = Eigen::Vector3d::Zero();  // midpoint of one of them (the lowest)
   Eigen::Index closed_gaps = 0;           // boundary loops smaller than the gap tolerance, filled
   std::vector<MeshBoundary> open_boundaries;  // what is still open after repair
   bool closed() const noexcept { return open_boundaries.empty(); }

@@ -117,13 +117,22 @@ void check_station(const OffsetStation& st, std::size_t index) {
   auto where = [&] { return fmt::format("station {} (x = {} m)", index + 1, st.x); };
   if (!std::isfinite(st.x)) throw GeometryError(fmt::format("{}: x is not finite", where()));
   if (st.half_pieces.empty() && st.full_pieces.empty()) throw GeometryError(fmt::format("{}: no points", where()));
-  for (const auto& piece : st.half_pieces) {
+  for (std::size_t k = 0; k < st.half_pieces.size(); ++k) {
+    const auto& piece = st.half_pieces[k];
     if (piece.size() < 2) throw GeometryError(fmt::format("{}: a piece needs at least two points", where()));
     for (const Point2& p : piece) {
       if (!p.allFinite()) throw GeometryError(fmt::format("{}: a point is not finite", where()));
       if (p.x() < 0.0)
         throw GeometryError(fmt::format("{}: half-breadth {} m is negative (give the port half, y >= 0)", where(), p.x()));
     }
+    // The first point is joined to its mirror as the bottom, the last as the
+    // deck: a piece that starts above where it ends was given upside down.
+    if (piece.front().y() > piece.back().y())
+      throw GeometryError(fmt::format(
+          "{}{}: the points run from height {} m down to {} m; they seem reversed (deck to keel): give each "
+          "station from the keel up to the deck",
+          where(), st.half_pieces.size() > 1 ? fmt::format(", piece {}", k + 1) : "", piece.front().y(),
+          piece.back().y()));
   }
   for (const auto& piece : st.full_pieces) {
     if (piece.size() < 3) throw GeometryError(fmt::format("{}: a full contour needs at least three points", where()));
@@ -143,59 +152,275 @@ double signed_area(const Polyline& p) {
   return a;
 }
 
+// The heights (or the breadths) a piece spans.
+struct Span {
+  double lo = 0.0, hi = 0.0;
+};
+Span span(const Polyline& p, int coordinate) {
+  Span r{p.front()(coordinate), p.front()(coordinate)};
+  for (const Point2& q : p) {
+    r.lo = std::min(r.lo, q(coordinate));
+    r.hi = std::max(r.hi, q(coordinate));
+  }
+  return r;
+}
+bool overlap(const Span& a, const Span& b, double tolerance) {
+  return std::min(a.hi, b.hi) - std::max(a.lo, b.lo) > tolerance;
+}
+
+// One join of the loft between neighbouring stations: the pieces of the aft
+// station (a) and of the forward one (b) that become one surface. One each: a
+// ruled surface; one and none: a piece that ends (or is born) between the
+// stations and closes on itself; one and several: the one piece splits.
+struct Link {
+  std::vector<std::size_t> a, b;
+};
+
+std::string station_name(const OffsetTable& t, std::size_t i) {
+  return fmt::format("station {} (x = {} m)", i + 1, t.stations[i].x);
+}
+
+// Pairs the pieces of stations i and i + 1 by the overlap of their heights
+// (half pieces, which all cross the centreplane, so two of one station lie
+// one above the other) or of their extents in y and z (full pieces): each
+// group of pieces joined by overlaps is one Link, in the order of their
+// first aft piece (so equal stations pair piece k with piece k).
+std::vector<Link> pair_pieces(const OffsetTable& t, std::size_t i, bool half, double tolerance) {
+  const auto& pa = half ? t.stations[i].half_pieces : t.stations[i].full_pieces;
+  const auto& pb = half ? t.stations[i + 1].half_pieces : t.stations[i + 1].full_pieces;
+  const std::size_t na = pa.size(), nb = pb.size();
+  std::vector<std::size_t> root(na + nb);
+  for (std::size_t k = 0; k < root.size(); ++k) root[k] = k;
+  auto find = [&](std::size_t k) {
+    while (root[k] != k) k = root[k] = root[root[k]];
+    return k;
+  };
+  for (std::size_t ka = 0; ka < na; ++ka)
+    for (std::size_t kb = 0; kb < nb; ++kb) {
+      bool joined = overlap(span(pa[ka], 1), span(pb[kb], 1), tolerance);
+      if (!half) joined = joined && overlap(span(pa[ka], 0), span(pb[kb], 0), tolerance);
+      if (joined) root[find(ka)] = find(na + kb);
+    }
+  std::vector<Link> links;
+  std::vector<std::ptrdiff_t> link_of(root.size(), -1);
+  for (std::size_t k = 0; k < root.size(); ++k) {
+    const std::size_t r = find(k);
+    if (link_of[r] < 0) {
+      link_of[r] = static_cast<std::ptrdiff_t>(links.size());
+      links.emplace_back();
+    }
+    Link& l = links[static_cast<std::size_t>(link_of[r])];
+    if (k < na)
+      l.a.push_back(k);
+    else
+      l.b.push_back(k - na);
+  }
+  const char* kind = half ? "pieces" : "full contours";
+  for (const Link& l : links) {
+    if (l.a.size() > 1 && l.b.size() > 1)
+      throw GeometryError(fmt::format("{} and {}: {} {} of the one overlap {} of the other, so they cannot be paired; "
+                                      "give a station between them where the pieces are as at one of the two",
+                                      station_name(t, i), station_name(t, i + 1), l.a.size(), kind, l.b.size()));
+    if (!half && (l.a.size() > 1 || l.b.size() > 1))
+      throw GeometryError(fmt::format("{} and {}: full contours that merge or split between stations cannot be "
+                                      "lofted; give the station where they meet as one contour",
+                                      station_name(t, i), station_name(t, i + 1)));
+  }
+  return links;
+}
+
+// The heights where a piece splits for several pieces of its neighbour: half
+// way up each gap between them (sorted bottom up; they must not overlap).
+std::vector<double> split_heights(const OffsetTable& t, std::size_t station, std::vector<std::size_t>& many) {
+  const auto& pieces = t.stations[station].half_pieces;
+  std::sort(many.begin(), many.end(),
+            [&](std::size_t p, std::size_t q) { return span(pieces[p], 1).lo < span(pieces[q], 1).lo; });
+  std::vector<double> heights;
+  for (std::size_t k = 0; k + 1 < many.size(); ++k) {
+    const Span lower = span(pieces[many[k]], 1), upper = span(pieces[many[k + 1]], 1);
+    if (!(lower.hi < upper.lo))
+      throw GeometryError(fmt::format("{}: pieces {} and {} overlap in height ({} to {} m and {} to {} m); the pieces "
+                                      "of a station must lie one above the other",
+                                      station_name(t, station), many[k] + 1, many[k + 1] + 1, lower.lo, lower.hi,
+                                      upper.lo, upper.hi));
+    heights.push_back(0.5 * (lower.hi + upper.lo));
+  }
+  return heights;
+}
+
+// Inserts the point where the piece crosses height z (unless a vertex is
+// there). Throws unless it crosses exactly once.
+void insert_split(Polyline& piece, double z, const std::string& where) {
+  std::size_t crossings = 0, at = 0;
+  bool on_vertex = false;
+  for (std::size_t k = 0; k < piece.size(); ++k) {
+    if (piece[k].y() == z) {
+      ++crossings;
+      at = k;
+      on_vertex = true;
+    }
+    if (k + 1 < piece.size() && (piece[k].y() - z) * (piece[k + 1].y() - z) < 0.0) {
+      ++crossings;
+      at = k;
+      on_vertex = false;
+    }
+  }
+  if (crossings != 1)
+    throw GeometryError(fmt::format("{}: the piece would split at height {} m for the pieces of its neighbour, but "
+                                    "crosses that height {} times (once is needed)",
+                                    where, z, crossings));
+  if (on_vertex) return;
+  const Point2 &p = piece[at], &q = piece[at + 1];
+  const double f = (z - p.y()) / (q.y() - p.y());
+  piece.insert(piece.begin() + static_cast<std::ptrdiff_t>(at) + 1, Point2(p.x() + f * (q.x() - p.x()), z));
+}
+
+// The piece cut at the given heights (each a vertex of it) into parts.
+std::vector<Polyline> split_at(const Polyline& piece, const std::vector<double>& heights) {
+  std::vector<Polyline> parts(1);
+  std::size_t next = 0;
+  for (const Point2& p : piece) {
+    parts.back().push_back(p);
+    if (next < heights.size() && p.y() == heights[next]) {
+      parts.emplace_back(1, p);
+      ++next;
+    }
+  }
+  return parts;
+}
+
+// The point a piece that ends between stations closes to: on the centreplane
+// at its mid-height (a half piece), or its centroid (a full one).
+Point2 apex(const Polyline& p, bool half) {
+  if (half) {
+    const Span z = span(p, 1);
+    return Point2(0.0, 0.5 * (z.lo + z.hi));
+  }
+  Point2 c(0.0, 0.0), mean(0.0, 0.0);
+  double a = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Point2 &u = p[i], &v = p[(i + 1) % p.size()];
+    const double w = u.x() * v.y() - v.x() * u.y();
+    a += w;
+    c += w * (u + v);
+    mean += u;
+  }
+  return std::abs(a) > 0.0 ? Point2(c / (3.0 * a)) : Point2(mean / static_cast<double>(p.size()));
+}
+
+// A port half piece at x = xa joined to one at xb (either may be a single
+// point: a piece that closes there), mirrored to starboard, with its deck
+// and (if it starts off the centreplane) flat bottom.
+void loft_half(MeshBuilder& mb, const Polyline& a, double xa, const Polyline& b, double xb) {
+  // Quads run counter-clockwise seen from outside: on the port side up the
+  // station, then forward ((z) x (x) = +y), mirrored on starboard.
+  zip(a, b, false, [&](const Point2& p, const Point2& q, const Point2& r, bool q_on_a) {
+    // (p, q, r) runs a_i -> (a_i+1 | b_j+1) -> b_j: up the station, then aft,
+    // which seen from port is counter-clockwise. Mirrored, it reverses.
+    // A triangle lying in the centreplane (a pointed end or keel meeting
+    // y = 0 over several points) would appear twice, once per side, with
+    // opposite normals: the two cancel, so neither is made.
+    if (p.x() == 0.0 && q.x() == 0.0 && r.x() == 0.0) return;
+    const double xq = q_on_a ? xa : xb;
+    const double xr = xb;
+    mb.triangles.emplace_back(mb.add(xa, p), mb.add(xq, q), mb.add(xr, r));
+    mb.triangles.emplace_back(mb.add(xa, mirror(p)), mb.add(xr, mirror(r)), mb.add(xq, mirror(q)));
+  });
+  // Deck (top points joined across the centreplane) and flat bottom (if the
+  // piece starts off the centreplane). Where they collapse (a piece closing
+  // to a point), the repair drops the degenerate triangles.
+  const Point2 ta = a.back(), tb = b.back();
+  mb.quad(mb.add(xa, ta), mb.add(xa, mirror(ta)), mb.add(xb, mirror(tb)), mb.add(xb, tb));
+  const Point2 ka = a.front(), kb = b.front();
+  mb.quad(mb.add(xa, ka), mb.add(xb, kb), mb.add(xb, mirror(kb)), mb.add(xa, mirror(ka)));
+}
+
+// A full contour at xa joined to one at xb (either may be a single point).
+void loft_full(MeshBuilder& mb, Polyline a, double xa, Polyline b, double xb) {
+  if (signed_area(a) < 0.0) std::reverse(a.begin(), a.end());
+  if (signed_area(b) < 0.0) std::reverse(b.begin(), b.end());
+  zip(a, b, true, [&](const Point2& p, const Point2& q, const Point2& r, bool q_on_a) {
+    // Counter-clockwise in (y, z) runs like the port half going up.
+    mb.triangles.emplace_back(mb.add(xa, p), mb.add(q_on_a ? xa : xb, q), mb.add(xb, r));
+  });
+}
+
 }  // namespace
 
-TriangleMesh loft(const OffsetTable& table) {
-  const auto& st = table.stations;
-  if (st.size() < 2) throw GeometryError(fmt::format("an offset table needs at least two stations, got {}", st.size()));
-  for (std::size_t i = 0; i < st.size(); ++i) {
-    check_station(st[i], i);
-    if (i > 0 && !(st[i].x > st[i - 1].x))
+TriangleMesh loft(const OffsetTable& input) {
+  const auto& in = input.stations;
+  if (in.size() < 2) throw GeometryError(fmt::format("an offset table needs at least two stations, got {}", in.size()));
+  double extent = 0.0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    check_station(in[i], i);
+    if (i > 0 && !(in[i].x > in[i - 1].x))
       throw GeometryError(fmt::format("station {} (x = {} m) does not lie forward of station {} (x = {} m)", i + 1,
-                                      st[i].x, i, st[i - 1].x));
-    if (i > 0 && (st[i].half_pieces.size() != st[i - 1].half_pieces.size() ||
-                  st[i].full_pieces.size() != st[i - 1].full_pieces.size()))
-      throw GeometryError(fmt::format("stations {} and {} have different numbers of pieces ({} and {}); lofting needs "
-                                      "them equal",
-                                      i, i + 1, st[i - 1].half_pieces.size() + st[i - 1].full_pieces.size(),
-                                      st[i].half_pieces.size() + st[i].full_pieces.size()));
+                                      in[i].x, i, in[i - 1].x));
+    extent = std::max(extent, std::abs(in[i].x));
+    for (const auto* pieces : {&in[i].half_pieces, &in[i].full_pieces})
+      for (const auto& piece : *pieces)
+        for (const Point2& p : piece) extent = std::max(extent, p.cwiseAbs().maxCoeff());
   }
+  const double tolerance = 1e-9 * std::max(1.0, extent);
+
+  // Pair the pieces of each pair of neighbouring stations, then give every
+  // station the points where its pieces split for a neighbour, so the
+  // surfaces on both sides of a station share its points (no T-junctions).
+  std::vector<std::vector<Link>> half_links, full_links;
+  OffsetTable table = input;
+  std::vector<std::vector<std::vector<double>>> splits(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) splits[i].resize(in[i].half_pieces.size());
+  for (std::size_t i = 0; i + 1 < in.size(); ++i) {
+    half_links.push_back(pair_pieces(input, i, true, tolerance));
+    full_links.push_back(pair_pieces(input, i, false, tolerance));
+    for (Link& l : half_links.back()) {
+      if (l.a.size() == 1 && l.b.size() > 1)
+        for (double z : split_heights(input, i + 1, l.b)) splits[i][l.a.front()].push_back(z);
+      if (l.b.size() == 1 && l.a.size() > 1)
+        for (double z : split_heights(input, i, l.a)) splits[i + 1][l.b.front()].push_back(z);
+    }
+  }
+  for (std::size_t i = 0; i < in.size(); ++i)
+    for (std::size_t k = 0; k < splits[i].size(); ++k)
+      for (double z : splits[i][k])
+        insert_split(table.stations[i].half_pieces[k], z,
+                     fmt::format("{}, piece {}", station_name(input, i), k + 1));
+  const auto& st = table.stations;
+
   MeshBuilder mb;
   for (std::size_t i = 0; i + 1 < st.size(); ++i) {
-    const double xa = st[i].x, xb = st[i + 1].x;
-    // Port half pieces, keel to deck, mirrored to starboard. Quads run
-    // counter-clockwise seen from outside: on the port side up the station,
-    // then forward ((z) x (x) = +y), mirrored on starboard.
-    for (std::size_t k = 0; k < st[i].half_pieces.size(); ++k) {
-      const Polyline& a = st[i].half_pieces[k];
-      const Polyline& b = st[i + 1].half_pieces[k];
-      zip(a, b, false, [&](const Point2& p, const Point2& q, const Point2& r, bool q_on_a) {
-        // (p, q, r) runs a_i -> (a_i+1 | b_j+1) -> b_j: up the station, then aft,
-        // which seen from port is counter-clockwise. Mirrored, it reverses.
-        // A triangle lying in the centreplane (a pointed end or keel meeting
-        // y = 0 over several points) would appear twice, once per side, with
-        // opposite normals: the two cancel, so neither is made.
-        if (p.x() == 0.0 && q.x() == 0.0 && r.x() == 0.0) return;
-        const double xq = q_on_a ? xa : xb;
-        const double xr = xb;
-        mb.triangles.emplace_back(mb.add(xa, p), mb.add(xq, q), mb.add(xr, r));
-        mb.triangles.emplace_back(mb.add(xa, mirror(p)), mb.add(xr, mirror(r)), mb.add(xq, mirror(q)));
-      });
-      // Deck (top points joined across the centreplane) and flat bottom (if the
-      // piece starts off the centreplane).
-      const Point2 ta = a.back(), tb = b.back();
-      mb.quad(mb.add(xa, ta), mb.add(xa, mirror(ta)), mb.add(xb, mirror(tb)), mb.add(xb, tb));
-      const Point2 ka = a.front(), kb = b.front();
-      mb.quad(mb.add(xa, ka), mb.add(xb, kb), mb.add(xb, mirror(kb)), mb.add(xa, mirror(ka)));
+    const double xa = st[i].x, xb = st[i + 1].x, xm = 0.5 * (xa + xb);
+    for (const Link& l : half_links[i]) {
+      const auto& pa = st[i].half_pieces;
+      const auto& pb = st[i + 1].half_pieces;
+      if (l.a.size() == 1 && l.b.size() == 1) {
+        loft_half(mb, pa[l.a[0]], xa, pb[l.b[0]], xb);
+      } else if (l.b.empty()) {  // ends between the stations
+        loft_half(mb, pa[l.a[0]], xa, {apex(pa[l.a[0]], true)}, xm);
+      } else if (l.a.empty()) {  // born between the stations
+        loft_half(mb, {apex(pb[l.b[0]], true)}, xm, pb[l.b[0]], xb);
+      } else if (l.a.size() == 1) {  // splits into the pieces l.b (sorted bottom up)
+        // Cut at this link's heights only: the piece may split for its other neighbour too.
+        std::vector<std::size_t> b = l.b;
+        const std::vector<double> own = split_heights(input, i + 1, b);
+        const std::vector<Polyline> mine = split_at(pa[l.a[0]], own);
+        for (std::size_t k = 0; k < b.size(); ++k) loft_half(mb, mine[k], xa, pb[b[k]], xb);
+      } else {  // the pieces l.a merge into one
+        std::vector<std::size_t> a = l.a;
+        const std::vector<double> own = split_heights(input, i, a);
+        const std::vector<Polyline> mine = split_at(pb[l.b[0]], own);
+        for (std::size_t k = 0; k < a.size(); ++k) loft_half(mb, pa[a[k]], xa, mine[k], xb);
+      }
     }
-    for (std::size_t k = 0; k < st[i].full_pieces.size(); ++k) {
-      Polyline a = st[i].full_pieces[k], b = st[i + 1].full_pieces[k];
-      if (signed_area(a) < 0.0) std::reverse(a.begin(), a.end());
-      if (signed_area(b) < 0.0) std::reverse(b.begin(), b.end());
-      zip(a, b, true, [&](const Point2& p, const Point2& q, const Point2& r, bool q_on_a) {
-        // Counter-clockwise in (y, z) runs like the port half going up.
-        mb.triangles.emplace_back(mb.add(xa, p), mb.add(q_on_a ? xa : xb, q), mb.add(xb, r));
-      });
+    for (const Link& l : full_links[i]) {
+      const auto& pa = st[i].full_pieces;
+      const auto& pb = st[i + 1].full_pieces;
+      if (l.a.size() == 1 && l.b.size() == 1)
+        loft_full(mb, pa[l.a[0]], xa, pb[l.b[0]], xb);
+      else if (l.b.empty())
+        loft_full(mb, pa[l.a[0]], xa, {apex(pa[l.a[0]], false)}, xm);
+      else
+        loft_full(mb, {apex(pb[l.b[0]], false)}, xm, pb[l.b[0]], xb);
     }
   }
   // End caps, facing aft at the first station and forward at the last: each

@@ -31,9 +31,15 @@ struct OffsetTable {
 // ruled surfaces between points of equal normalised arc length (the union of
 // both stations' own points, so each keeps its knuckles), mirrored to
 // starboard, closed by the deck and by flat end caps where the end stations
-// have area (a transom). Throws GeometryError naming the station for fewer than
-// two stations, x not increasing, a negative half-breadth, or neighbouring
-// stations with different numbers of pieces.
+// have area (a transom). The number of pieces may change from station to
+// station: pieces are paired by the overlap of their heights (half pieces) or
+// extents (full contours); a piece with no partner is born or ends half way
+// between the stations, closing to a point (a bulb, a dome); a piece whose
+// neighbour has several pieces one above the other is split half way up each
+// gap between them and each part joined to one (a bulb and a stem that meet,
+// twin pieces that merge). Throws GeometryError naming the station for fewer
+// than two stations, x not increasing, a negative half-breadth, points given
+// from the deck down (reversed), or pieces that cannot be paired.
 TriangleMesh loft(const OffsetTable& table);
 
 }  // namespace seastrip

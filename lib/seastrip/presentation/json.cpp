@@ -106,6 +106,14 @@ nlohmann::json common_axes(const PreparedCase& pc) {
           {"dofs", dofs}};
 }
 
+// Every warning the CLI shows for a run: the preparation's (mesh repair,
+// datum, mass against displacement) and the run's.
+nlohmann::json case_warnings(const PreparedCase& pc, const SeakeepingResult& r) {
+  nlohmann::json all = pc.warnings;
+  for (const auto& w : r.warnings) all.push_back(w);
+  return all;
+}
+
 nlohmann::json mode_json(const NaturalMode& m) {
   return {{"natural_frequency", m.frequency}, {"natural_period", m.period}, {"added", m.added},
           {"damping_ratio", m.damping_ratio}, {"converged", m.converged}};
@@ -160,7 +168,7 @@ nlohmann::json coefficients_json(const PreparedCase& pc, const SeakeepingResult&
   }
   j["excitation_re"] = re;
   j["excitation_im"] = im;
-  j["warnings"] = r.warnings;
+  j["warnings"] = case_warnings(pc, r);
   return j;
 }
 
@@ -235,7 +243,7 @@ nlohmann::json rao_json(const PreparedCase& pc, const SeakeepingResult& r) {
                       {"felt_acceleration_amplitude", field(&PointResponse::felt_acceleration)}});
   }
   j["points"] = points;
-  j["warnings"] = r.warnings;
+  j["warnings"] = case_warnings(pc, r);
   return j;
 }
 

@@ -118,7 +118,7 @@ nlohmann::json response_json(const workflow::CaseRun& run, const workflow::CaseR
       j["mean_drift"] = {{"added_resistance_method", std::string(to_string(run.drift.options.added_resistance))},
                          {"components", {"surge", "sway", "yaw"}},
                          {"warnings", drift_warnings}};
-      j["warnings"] = r.warnings;
+      j["warnings"] = response.warnings;  // the run's, the response's and the mean forces' (all stderr shows)
   return j;
 }
 

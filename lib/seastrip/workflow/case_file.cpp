@@ -404,9 +404,13 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
   // loading
   const YAML::Node loading = root["loading"];
   if (!loading) r.fail(root, "loading", "missing: give at least loading.draft and loading.kg");
-  r.check_keys(loading, "loading", {"draft", "trim_deg", "kg", "lcg", "mass", "gyration"});
-  if (!loading["draft"]) r.fail(loading, "loading.draft", "missing (m, calm waterline above the lowest point of the hull)");
-  if (!loading["kg"]) r.fail(loading, "loading.kg", "missing (m, centre of gravity above the lowest point of the hull)");
+  r.check_keys(loading, "loading", {"draft", "trim_deg", "kg", "lcg", "mass", "gyration", "datum"});
+  if (!loading["draft"]) r.fail(loading, "loading.draft", "missing (m, calm waterline above the datum, loading.datum)");
+  if (!loading["kg"]) r.fail(loading, "loading.kg", "missing (m, centre of gravity above the datum, loading.datum)");
+  if (loading["datum"])
+    c.loading.datum = r.choice(loading["datum"], "loading.datum", {"lowest_point", "baseline"}) == "baseline"
+                          ? DraftDatum::baseline
+                          : DraftDatum::lowest_point;
   c.loading.draft = r.positive(loading["draft"], "loading.draft");
   c.loading.kg = r.number(loading["kg"], "loading.kg");
   if (loading["trim_deg"]) {

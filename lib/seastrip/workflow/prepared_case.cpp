@@ -56,15 +56,26 @@ PreparedCase prepare_case(const CaseFile& case_file) {
   if (pc.hull.report.closed_gaps > 0)
     pc.warnings.push_back(fmt::format("{}: closed {} small gap{} in the mesh", pc.hull.source, pc.hull.report.closed_gaps,
                                       pc.hull.report.closed_gaps == 1 ? "" : "s"));
-  if (pc.hull.report.non_manifold_edges > 0)
-    pc.warnings.push_back(fmt::format("{}: {} non-manifold edges (shared by more than two triangles)", pc.hull.source,
-                                      pc.hull.report.non_manifold_edges));
+  if (const MeshReport& report = pc.hull.report; report.non_manifold_edges > 0) {
+    const Eigen::Vector3d& e = report.non_manifold_example;
+    const Eigen::AlignedBox3d& box = report.non_manifold_extent;
+    pc.warnings.push_back(fmt::format(
+        "{}: {} non-manifold edge{} (shared by more than two triangles), the lowest at x = {:.4g}, y = {:.4g}, "
+        "z = {:.4g} m of the hull file{}",
+        pc.hull.source, report.non_manifold_edges, report.non_manifold_edges == 1 ? "" : "s", e.x(), e.y(), e.z(),
+        report.non_manifold_edges == 1
+            ? ""
+            : fmt::format(", all within x = {:.4g} to {:.4g}, z = {:.4g} to {:.4g} m", box.min().x(), box.max().x(),
+                          box.min().z(), box.max().z())));
+  }
+  for (const auto& w : pc.floating.warnings) pc.warnings.push_back(fmt::format("{}: {}", where, w));
   try {
     const MeshSlicer slicer(pc.floating.mesh);
     pc.strips = slicer.strips(case_file.analysis.strips);
+    // KB and KG above the datum of the draft (loading.datum), so GM = KB + BM - KG holds for either.
     pc.from_mesh = evaluate_hydrostatics(integrate_wetted_mesh(pc.floating.mesh), case_file.loading,
-                                         pc.floating.z_keel, case_file.environment);
-    pc.from_strips = evaluate_hydrostatics(integrate_strips(pc.strips), case_file.loading, pc.floating.z_keel,
+                                         pc.floating.z_datum, case_file.environment);
+    pc.from_strips = evaluate_hydrostatics(integrate_strips(pc.strips), case_file.loading, pc.floating.z_datum,
                                            case_file.environment);
   } catch (const GeometryError& e) {
     throw InputError(where, "", e.what());

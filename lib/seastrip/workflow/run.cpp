@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <limits>
+#include <map>
+#include <regex>
+#include <set>
 #include <utility>
 
 #include "seastrip/section/section_options.hpp"
@@ -12,6 +16,67 @@ std::vector<std::string> CaseRun::warnings() const {
   std::vector<std::string> all = prepared.warnings;
   all.insert(all.end(), result.warnings.begin(), result.warnings.end());
   return all;
+}
+
+std::vector<std::string> collapse_repeated_warnings(const std::vector<std::string>& warnings) {
+  // A warning is per frequency if it names "omega = <number>"; its family is
+  // the sentence with every number blanked and the "strip N at x = X m: "
+  // that strip theory puts in front of a section's warning removed.
+  static const std::regex omega_re(R"(omega = ([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?))");
+  static const std::regex strip_re(R"(^strip ([0-9]+) at x = ([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?) m: )");
+  static const std::regex number_re(R"([-+]?[0-9]+(?:\.[0-9]*)?(?:[eE][-+]?[0-9]+)?)");
+  struct Family {
+    std::size_t first = 0, count = 0;
+    double omega_min = std::numeric_limits<double>::infinity(), omega_max = -std::numeric_limits<double>::infinity();
+    std::set<int> strips;
+    double x_min = std::numeric_limits<double>::infinity(), x_max = -std::numeric_limits<double>::infinity();
+  };
+  std::vector<std::string> keys(warnings.size());
+  std::map<std::string, Family> families;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < warnings.size(); ++i) {
+    const std::string& w = warnings[i];
+    std::smatch omega;
+    if (!std::regex_search(w, omega, omega_re)) continue;
+    std::smatch strip;
+    std::string body = w;
+    const bool from_strip = std::regex_search(w, strip, strip_re);
+    if (from_strip) body = strip.suffix().str();
+    keys[i] = std::regex_replace(body, number_re, "#");
+    Family& f = families[keys[i]];
+    if (f.count == 0) f.first = i;
+    if (!seen.insert(w).second) continue;  // the same sentence again: not another occurrence
+    ++f.count;
+    const double om = std::stod(omega[1].str());
+    f.omega_min = std::min(f.omega_min, om);
+    f.omega_max = std::max(f.omega_max, om);
+    if (from_strip) {
+      f.strips.insert(std::stoi(strip[1].str()));
+      const double x = std::stod(strip[2].str());
+      f.x_min = std::min(f.x_min, x);
+      f.x_max = std::max(f.x_max, x);
+    }
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < warnings.size(); ++i) {
+    if (keys[i].empty()) {
+      out.push_back(warnings[i]);
+      continue;
+    }
+    const Family& f = families.at(keys[i]);
+    if (f.first != i) continue;
+    if (f.count == 1) {
+      out.push_back(warnings[i]);
+      continue;
+    }
+    std::string where;
+    if (!f.strips.empty())
+      where = fmt::format(", at {} strip{} between x = {:.4g} and {:.4g} m", f.strips.size(),
+                          f.strips.size() == 1 ? "" : "s", f.x_min, f.x_max);
+    out.push_back(fmt::format("{} [and {} more like it: {} in all, at omega = {:.4g} to {:.4g} rad/s{}]", warnings[i],
+                              f.count - 1, f.count, f.omega_min, f.omega_max, where));
+  }
+  return out;
 }
 
 CaseRun run_prepared_case(PreparedCase prepared, const Progress& progress) {
@@ -34,6 +99,7 @@ CaseRun run_prepared_case(PreparedCase prepared, const Progress& progress) {
         "mean wave forces: not computed in water of finite depth ({:g} m); the drift module's formulas are for deep water",
         run.input.environment.depth));
   }
+  run.result.warnings = collapse_repeated_warnings(run.result.warnings);
   // The strip layout is the slicer's, which the engine does not see: beside the strip count.
   auto& record = run.result.numerics;
   auto count = std::find_if(record.begin(), record.end(), [](const NumericSetting& s) { return s.name == "strips"; });

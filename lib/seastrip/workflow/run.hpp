@@ -31,9 +31,17 @@ struct CaseRun {
   // formulas are deep-water ones; a warning says so).
   MeanDriftResult drift;
 
-  // Every warning of the preparation and the run, in that order.
+  // Every warning of the preparation and the run, in that order (the run's
+  // per-frequency repeats already collapsed, collapse_repeated_warnings).
   std::vector<std::string> warnings() const;
 };
+
+// Warnings that repeat per frequency (the same sentence but for the strip, the
+// frequency and the other numbers in it, e.g. a Lewis multipole series that
+// does not converge) collapsed into the first of them with how many there
+// were and the range of omega and of the strips they came from; every other
+// warning kept as it is, in its place.
+std::vector<std::string> collapse_repeated_warnings(const std::vector<std::string>& warnings);
 
 // Called with (done, total) as the frequencies are solved (a progress bar).
 using Progress = SeakeepingProgress;

@@ -1,0 +1,105 @@
+// A case's hull made ready (workflow/prepared_case.hpp) with the datum of its
+// draft and KG (`loading.datum`), and the messages that point to the cause of
+// a bad offset table; a hull built here with a dome below its baseline.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "seastrip/core/error.hpp"
+#include "seastrip/workflow/case_file.hpp"
+#include "seastrip/workflow/prepared_case.hpp"
+#include "seastrip/workflow/run.hpp"
+#include "temp_dir.hpp"
+
+namespace seastrip::workflow {
+namespace {
+
+using testing::TempDir;
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// A 100 x 10 x 8 m box (stations at x = 0, 30, 70, 100) whose stations at
+// x = 40 and 60 carry a 2 x 2 m dome below the baseline.
+std::string domed_box(bool reversed_last = false) {
+  std::string t = "seastrip-offsets 1\n";
+  const std::string plain = "0 0\n0 5\n8 5\n", domed = "-2 0\n-2 1\n0 1\n0 5\n8 5\n";
+  for (const char* x : {"0", "30"}) t += std::string("station ") + x + "\n" + plain;
+  for (const char* x : {"40", "60"}) t += std::string("station ") + x + "\n" + domed;
+  t += "station 70\n" + plain;
+  t += "station 100\n" + (reversed_last ? std::string("8 5\n0 5\n0 0\n") : plain);
+  return t;
+}
+
+TEST(PreparedCase, BaselineDatumFloatsTheDomedHullAtItsDesignDraft) {
+  const TempDir dir;
+  dir.write("domed.offsets", domed_box());
+  const auto base = dir.write("base.yaml", "hull: {offsets: domed.offsets}\n"
+                                           "loading: {datum: baseline, draft: 6.0, kg: 4.0}\n");
+  const auto low = dir.write("low.yaml", "hull: {offsets: domed.offsets}\nloading: {draft: 6.0, kg: 4.0}\n");
+  const PreparedCase b = prepare_case(read_case_file(base));
+  const PreparedCase l = prepare_case(read_case_file(low));
+  // 100 x 10 x 6 plus the dome (80 m^3 between x = 40 and 60, a pyramid of
+  // 40/3 m^3 to each plain neighbour) against 100 x 10 x 4 plus the dome.
+  const double dome = 80.0 + 2.0 * 40.0 / 3.0;
+  EXPECT_NEAR(b.from_mesh.volume, 6000.0 + dome, 1e-6);
+  EXPECT_NEAR(l.from_mesh.volume, 4000.0 + dome, 1e-6);
+  EXPECT_NEAR(b.from_mesh.kg, 4.0, 1e-12);
+  EXPECT_NEAR(b.from_mesh.centre_of_gravity.z(), -2.0, 1e-12);  // 4 m above the baseline, 6 m below the waterline
+  EXPECT_NEAR(l.from_mesh.centre_of_gravity.z(), -2.0, 1e-12);  // 4 m above the dome's bottom, at 4 m draft
+  // Both say what the dome does to the draft, and where it is.
+  auto has = [](const PreparedCase& pc, const std::string& part) {
+    for (const auto& w : pc.warnings)
+      if (contains(w, part)) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(b, "2 m below its baseline")) << ::testing::PrintToString(b.warnings);
+  EXPECT_TRUE(has(l, "give loading.datum: baseline")) << ::testing::PrintToString(l.warnings);
+  EXPECT_TRUE(has(l, "between x = 40 and 60 m")) << ::testing::PrintToString(l.warnings);
+}
+
+TEST(PreparedCase, DatumKeyIsChecked) {
+  const TempDir dir;
+  const auto path = dir.write("c.yaml", "hull: {offsets: x.offsets}\nloading: {datum: keel, draft: 6.0, kg: 4.0}\n");
+  const InputError e = testing::expect_input_error([&] { read_case_file(path); });
+  EXPECT_TRUE(contains(e.what(), "loading.datum")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "lowest_point, baseline")) << e.what();
+}
+
+TEST(PreparedCase, AStationGivenDeckToKeelSaysThePointsSeemReversed) {
+  const TempDir dir;
+  dir.write("domed.offsets", domed_box(true));
+  const auto path = dir.write("c.yaml", "hull: {offsets: domed.offsets}\nloading: {draft: 6.0, kg: 4.0}\n");
+  const InputError e = testing::expect_input_error([&] { prepare_case(read_case_file(path)); });
+  EXPECT_TRUE(contains(e.what(), "domed.offsets")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "station 6 (x = 100 m)")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "seem reversed")) << e.what();
+}
+
+TEST(Warnings, RepeatsPerFrequencyCollapseWithTheirCountAndRange) {
+  const std::vector<std::string> in{
+      "a radius of gyration is missing",
+      "strip 3 at x = -80.5 m: Ursell-Tasai: multipole series not converged at omega = 1.2 rad/s (K M_s = 3.1) with 70 "
+      "multipoles; last relative change 2e-05",
+      "strip 3 at x = -80.5 m: Lewis form: sigma = 0.4000 is below the least area coefficient",
+      "strip 4 at x = -76.1 m: Ursell-Tasai: multipole series not converged at omega = 2.5 rad/s (K M_s = 6.3) with 70 "
+      "multipoles; last relative change 3.1e-05",
+      "strip 9 at x = -50 m: Ursell-Tasai: multipole series not converged at omega = 0.9 rad/s (K M_s = 1.9) with 70 "
+      "multipoles; last relative change 1e-05",
+      "strip 4 at x = -76.1 m: Lewis form: sigma = 0.4100 is below the least area coefficient",
+      "close-fit: a section at omega = 1 rad/s is odd",  // one of its kind: kept as it is
+  };
+  const std::vector<std::string> out = collapse_repeated_warnings(in);
+  ASSERT_EQ(out.size(), 5u) << ::testing::PrintToString(out);
+  EXPECT_EQ(out[0], in[0]);
+  EXPECT_EQ(out[1], in[1] + " [and 2 more like it: 3 in all, at omega = 0.9 to 2.5 rad/s, at 3 strips between x = -80.5 "
+                            "and -50 m]");
+  EXPECT_EQ(out[2], in[2]);  // not per frequency: every strip's own
+  EXPECT_EQ(out[3], in[5]);
+  EXPECT_EQ(out[4], in[6]);
+  // Nothing to collapse: unchanged.
+  const std::vector<std::string> plain{in[0], in[2], in[1]};
+  EXPECT_EQ(collapse_repeated_warnings(plain), plain);
+}
+
+}  // namespace
+}  // namespace seastrip::workflow
