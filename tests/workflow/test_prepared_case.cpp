@@ -9,6 +9,7 @@
 #include "seastrip/workflow/case_file.hpp"
 #include "seastrip/workflow/prepared_case.hpp"
 #include "seastrip/workflow/run.hpp"
+#include "seastrip/workflow/validity.hpp"
 #include "temp_dir.hpp"
 
 namespace seastrip::workflow {
@@ -99,6 +100,33 @@ TEST(Warnings, RepeatsPerFrequencyCollapseWithTheirCountAndRange) {
   // Nothing to collapse: unchanged.
   const std::vector<std::string> plain{in[0], in[2], in[1]};
   EXPECT_EQ(collapse_repeated_warnings(plain), plain);
+}
+
+TEST(Validity, FlagsNameTheLowEncounterFrequencyAndTheShortWaves) {
+  // The 100 x 20 x 5 m box in 10 strips (10 m each) at 5 m/s. The floor of
+  // |omega_e| is 0.2 sqrt(g / 100 m) = 0.0626 rad/s.
+  const TempDir dir;
+  const std::string box = std::string(SEASTRIP_SOURCE_DIR) + "/hulls/box-100x20x5/box.stl";
+  const auto path = dir.write("c.yaml", "hull: {mesh: " + box + "}\nloading: {draft: 5.0, kg: 5.0, gyration: {roll: 7, "
+                                        "pitch: 25, yaw: 25}}\nanalysis: {method: halfcircle, strips: 10, omega: [0.3, "
+                                        "2.0, 2.75], headings_deg: [180, 45, 0], speeds: [0.0, 5.0]}\n");
+  const CaseRun run = run_case(path);
+  const ValidityFlags v = validity_flags(run);
+  ASSERT_EQ(v.size(), 2u);
+  ASSERT_EQ(v[0].size(), 3u);
+  ASSERT_EQ(v[0][0].size(), 3u);
+  using Flags = std::vector<std::string>;
+  // Long waves (lambda 685 m) at rest: nothing.
+  EXPECT_EQ(v[0][0][0], Flags{});
+  // omega 2 rad/s: lambda 15.4 m < 3 strips, at every speed and heading.
+  EXPECT_EQ(v[0][0][1], Flags{"wave_shorter_than_3_strips"});
+  // Following seas at 5 m/s, omega 2: omega_e = 2 - 4 x 5 / 9.81 = -0.039.
+  EXPECT_EQ(v[1][2][1], (Flags{"encounter_frequency_below_limit", "wave_shorter_than_3_strips"}));
+  // 45 deg at 5 m/s, omega 2.75: omega_e = 2.75 - 7.5625 x 5 cos 45 / 9.81 = 0.024, oblique.
+  EXPECT_EQ(v[1][1][2], (Flags{"encounter_frequency_below_limit", "horizontal_modes_without_restoring",
+                               "wave_shorter_than_3_strips"}));
+  // Head seas at speed: omega_e grows, only the short wave.
+  EXPECT_EQ(v[1][0][2], Flags{"wave_shorter_than_3_strips"});
 }
 
 }  // namespace

@@ -189,6 +189,9 @@ std::vector<Link> pair_pieces(const OffsetTable& t, std::size_t i, bool half, do
   const auto& pa = half ? t.stations[i].half_pieces : t.stations[i].full_pieces;
   const auto& pb = half ? t.stations[i + 1].half_pieces : t.stations[i + 1].full_pieces;
   const std::size_t na = pa.size(), nb = pb.size();
+  // One piece on each side: joined whatever their heights (as tables of
+  // one-piece stations always were; a station given as a deck line has none).
+  if (na == 1 && nb == 1) return {Link{{0}, {0}}};
   std::vector<std::size_t> root(na + nb);
   for (std::size_t k = 0; k < root.size(); ++k) root[k] = k;
   auto find = [&](std::size_t k) {

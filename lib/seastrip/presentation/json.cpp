@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "seastrip/core/dof.hpp"
+#include "seastrip/workflow/validity.hpp"
 
 namespace seastrip::presentation {
 
@@ -255,6 +256,11 @@ nlohmann::json rao_json(const workflow::CaseRun& run) {
                      {"short_wave_correction", run.drift.options.short_wave_correction},
                      {"components", {"surge", "sway", "yaw"}},
                      {"warnings", run.drift.warnings}};
+  // Why a point is less to be trusted, [speed][heading][omega], and what each flag means.
+  j["validity"] = workflow::validity_flags(run);
+  nlohmann::json legend = nlohmann::json::object();
+  for (const auto& f : workflow::kValidityFlags) legend[f.name] = f.meaning;
+  j["validity_flags"] = legend;
   return j;
 }
 

@@ -61,7 +61,9 @@ nlohmann::json rao_json(const workflow::PreparedCase& pc, const SeakeepingResult
 // The same for a case run, with its mean wave forces: `mean_drift_force`
 // [speed][heading][omega][surge, sway, yaw] per unit wave amplitude squared
 // (N/m^2, N m/m^2; body axes about G; surge at forward speed = -R_aw / zeta_a^2)
-// and `mean_drift` {added_resistance_method, short_wave_correction, warnings}.
+// and `mean_drift` {added_resistance_method, short_wave_correction, warnings};
+// `validity` [speed][heading][omega] (lists of flags, workflow::validity_flags)
+// and `validity_flags` {flag: meaning}.
 nlohmann::json rao_json(const workflow::CaseRun& run);
 
 }  // namespace seastrip::presentation

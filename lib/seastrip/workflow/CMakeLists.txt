@@ -3,6 +3,6 @@
 # returning typed results. Above io (it reads the files a case names) and
 # barge (the closed forms beside the strip engine).
 seastrip_module(workflow
-  SOURCES case_file.cpp prepared_case.cpp run.cpp barge.cpp response.cpp operability.cpp report.cpp
+  SOURCES case_file.cpp prepared_case.cpp run.cpp validity.cpp barge.cpp response.cpp operability.cpp report.cpp
   DEPENDS seastrip_io seastrip_barge seastrip_drift
   PRIVATE_DEPENDS yaml-cpp)

@@ -1,0 +1,48 @@
+#include "seastrip/workflow/validity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "seastrip/section/lewis.hpp"
+#include "seastrip/wave/dispersion.hpp"
+
+namespace seastrip::workflow {
+
+ValidityFlags validity_flags(const CaseRun& run) {
+  const SeakeepingInput& in = run.input;
+  const SeakeepingResult& r = run.result;
+  // The floor of StripTheory::solve_frequency: a fraction of sqrt(g/L), L the strips' summed length.
+  double length = 0.0, longest_strip = 0.0;
+  for (const Strip& s : in.strips) {
+    length += s.length;
+    if (!s.section.empty()) longest_strip = std::max(longest_strip, s.length);
+  }
+  const double floor = in.strip_theory.min_encounter_frequency * std::sqrt(in.environment.g / length);
+  bool lewis_adjusted = false;
+  if (run.prepared.case_file.analysis.method == "lewis")
+    for (const Strip& s : in.strips)
+      if (!s.section.empty() && s.section.waterline_breadth > 0.0 && s.section.draft > 0.0)
+        lewis_adjusted = lewis_adjusted || lewis_form(s.section).adjusted;
+  ValidityFlags out(r.encounter_frequency.size());
+  for (std::size_t s = 0; s < r.encounter_frequency.size(); ++s) {
+    out[s].resize(r.encounter_frequency[s].size());
+    for (std::size_t b = 0; b < r.encounter_frequency[s].size(); ++b) {
+      const bool oblique = std::abs(std::sin(in.headings[b])) > 1e-9;
+      for (std::size_t w = 0; w < r.encounter_frequency[s][b].size(); ++w) {
+        std::vector<std::string> flags;
+        if (std::abs(r.encounter_frequency[s][b][w]) < floor) {
+          flags.emplace_back(kValidityFlags[0].name);
+          if (oblique) flags.emplace_back(kValidityFlags[1].name);
+        }
+        const double wavelength = 2.0 * std::numbers::pi / wavenumber(in.omega[w], in.environment);
+        if (wavelength < 3.0 * longest_strip) flags.emplace_back(kValidityFlags[2].name);
+        if (lewis_adjusted) flags.emplace_back(kValidityFlags[3].name);
+        out[s][b].push_back(std::move(flags));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace seastrip::workflow

@@ -1,0 +1,36 @@
+#pragma once
+// Per-point validity of a run's results: which RAOs (and what is made from
+// them) a user should trust less, and why. Derived from the run (its strips,
+// encounter frequencies and section method), no new solve.
+
+#include <string>
+#include <vector>
+
+#include "seastrip/workflow/run.hpp"
+
+namespace seastrip::workflow {
+
+// Per-point validity of a run's results, [speed][heading][omega]: each a list
+// of short flags saying why that point is less to be trusted, empty where
+// none applies (kValidityFlags gives each flag's meaning).
+using ValidityFlags = std::vector<std::vector<std::vector<std::vector<std::string>>>>;
+struct ValidityFlag {
+  const char* name;
+  const char* meaning;
+};
+inline constexpr ValidityFlag kValidityFlags[] = {
+    {"encounter_frequency_below_limit",
+     "|omega_e| below analysis.numerics.min_encounter_frequency sqrt(g/L): the sections were solved at that floor, "
+     "and strip theory's assumption of a high encounter frequency fails"},
+    {"horizontal_modes_without_restoring",
+     "the same at an oblique heading: surge, sway and yaw, which have no restoring, are excited near zero "
+     "encounter frequency and grow as 1/omega_e^2"},
+    {"wave_shorter_than_3_strips",
+     "the wavelength is below three strip lengths: the hull's change of section along one wave is not resolved"},
+    {"lewis_form_adjusted", "Lewis method: some strip's area coefficient was moved into the range of Lewis forms"},
+};
+
+// The flags of a case run (its strips, encounter frequencies and method).
+ValidityFlags validity_flags(const CaseRun& run);
+
+}  // namespace seastrip::workflow
