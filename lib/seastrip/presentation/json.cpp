@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "seastrip/core/dof.hpp"
+#include "seastrip/workflow/validity.hpp"
 
 namespace seastrip::presentation {
 
@@ -106,6 +107,14 @@ nlohmann::json common_axes(const PreparedCase& pc) {
           {"dofs", dofs}};
 }
 
+// Every warning the CLI shows for a run: the preparation's (mesh repair,
+// datum, mass against displacement) and the run's.
+nlohmann::json case_warnings(const PreparedCase& pc, const SeakeepingResult& r) {
+  nlohmann::json all = pc.warnings;
+  for (const auto& w : r.warnings) all.push_back(w);
+  return all;
+}
+
 nlohmann::json mode_json(const NaturalMode& m) {
   return {{"natural_frequency", m.frequency}, {"natural_period", m.period}, {"added", m.added},
           {"damping_ratio", m.damping_ratio}, {"converged", m.converged}};
@@ -160,7 +169,7 @@ nlohmann::json coefficients_json(const PreparedCase& pc, const SeakeepingResult&
   }
   j["excitation_re"] = re;
   j["excitation_im"] = im;
-  j["warnings"] = r.warnings;
+  j["warnings"] = case_warnings(pc, r);
   return j;
 }
 
@@ -235,7 +244,7 @@ nlohmann::json rao_json(const PreparedCase& pc, const SeakeepingResult& r) {
                       {"felt_acceleration_amplitude", field(&PointResponse::felt_acceleration)}});
   }
   j["points"] = points;
-  j["warnings"] = r.warnings;
+  j["warnings"] = case_warnings(pc, r);
   return j;
 }
 
@@ -247,6 +256,11 @@ nlohmann::json rao_json(const workflow::CaseRun& run) {
                      {"short_wave_correction", run.drift.options.short_wave_correction},
                      {"components", {"surge", "sway", "yaw"}},
                      {"warnings", run.drift.warnings}};
+  // Why a point is less to be trusted, [speed][heading][omega], and what each flag means.
+  j["validity"] = workflow::validity_flags(run);
+  nlohmann::json legend = nlohmann::json::object();
+  for (const auto& f : workflow::kValidityFlags) legend[f.name] = f.meaning;
+  j["validity_flags"] = legend;
   return j;
 }
 
