@@ -2,6 +2,7 @@
 // a case's results (or its hull) in another program's files (docs/conventions.md#interchange-formats). The
 // writers live in lib/seastrip/io and read one HydroDatabase; every output is
 // written under a temporary name and renamed, all files of one export together.
+#include <algorithm>
 #include <fmt/format.h>
 #include <iostream>
 #include <map>
@@ -28,6 +29,7 @@ void add_export_command(CLI::App& app) {
     ExportFormat format = ExportFormat::wamit;
     std::string path;
     double wamit_length = 1.0;
+    bool pdstrip_half_sections = false;
     MeshPart mesh_part = MeshPart::wetted;
   };
   auto opt = std::make_shared<Options>();
@@ -42,10 +44,13 @@ void add_export_command(CLI::App& app) {
   cmd->add_option("-o,--output", opt->path,
                   "wamit: base name (PATH.1 .3 .4 .hst .frc); netcdf: PATH (PATH_U<speed>.nc per speed when there "
                   "are several); csv: base name (PATH_coefficients.csv, _excitation, _rao, _matrices); gdf, nemoh: "
-                  "the mesh file; pdstrip: an existing directory (pdstrip.inp, pdstrip.off)")
+                  "the mesh file; pdstrip: an existing directory (pdstrip.inp, pdstrip.off, pdstrip-export.txt)")
       ->required();
   cmd->add_option("--wamit-length", opt->wamit_length, "WAMIT's length scale ULEN [m] for the nondimensional values")
       ->default_val(1.0);
+  cmd->add_flag("--pdstrip-half-sections", opt->pdstrip_half_sections,
+               "pdstrip: port halves of symmetric sections (sym = t), for PDStrip before its 2014 revision, which "
+               "stops on them; default full sections");
   const std::map<std::string, MeshPart> parts{{"wetted", MeshPart::wetted}, {"hull", MeshPart::hull}};
   cmd->add_option("--mesh-part", opt->mesh_part,
                   "gdf, nemoh: the wetted surface below the waterline (what a panel code solves on) or the whole hull; "
@@ -93,10 +98,17 @@ void add_export_command(CLI::App& app) {
         if (!std::filesystem::is_directory(opt->path, ec))
           throw InputError(opt->path, "", "pdstrip export writes pdstrip.inp and pdstrip.off into a directory, and this is not one");
         io::check_output_path(std::filesystem::path(opt->path) / "pdstrip.inp");
-        const auto paths = io::write_pdstrip(opt->path, input, {pc.case_file.name, pc.case_file.path.string(), pc.floating.z_keel});
-        report(paths);
-        std::cout << "run PDStrip in that directory; sections are the strips seastrip used (wetted port halves, z up "
-                     "from the keel)\n";
+        const io::PdstripShip ship{pc.case_file.name, pc.case_file.path.string(), pc.floating.z_keel};
+        io::PdstripOptions options;
+        options.half_sections = opt->pdstrip_half_sections;
+        const io::PdstripFiles files = io::pdstrip_files(input, ship, options);
+        report(io::write_pdstrip(opt->path, input, ship, options));
+        std::cout << fmt::format(
+            "run PDStrip in that directory; {} {} (the strips' sections, the end strips' again at the ends), z up "
+            "from the keel, t and kN; PDStrip's ship {:.6g} m^3, seastrip's strips {:.6g} m^3; what PDStrip cannot "
+            "take is listed in pdstrip-export.txt\n",
+            files.section_x.size(), options.half_sections ? "half sections" : "full sections", files.pdstrip_volume,
+            files.strip_volume);
         return;
       }
       case ExportFormat::netcdf:
@@ -119,11 +131,21 @@ void add_export_command(CLI::App& app) {
     const io::HydroDatabase db = workflow::hydro_database(run, opt->format == ExportFormat::netcdf);
     switch (opt->format) {
       case ExportFormat::wamit:
+      {
+        warn(io::wamit_warnings(db));
         report(io::write_wamit(opt->path, db, opt->wamit_length));
+        const auto headings = io::wamit_headings(db);
         std::cout << fmt::format(
             "zero speed, about G, ULEN = {} m; the PER 0 rows carry the infinite-frequency added mass of the section "
             "model, the PER -1 rows A at the lowest computed frequency (strip theory has no finite zero-frequency limit)\n",
             opt->wamit_length);
+        if (!headings.empty())
+          std::cout << fmt::format(
+              "headings {:.6g} to {:.6g} deg ({} computed, {} mirrored from the port-starboard symmetric hull)\n",
+              headings.front().beta_deg, headings.back().beta_deg,
+              std::count_if(headings.begin(), headings.end(), [](const io::WamitHeading& h) { return !h.mirrored; }),
+              std::count_if(headings.begin(), headings.end(), [](const io::WamitHeading& h) { return h.mirrored; }));
+      }
         break;
       case ExportFormat::netcdf:
         report(io::write_netcdf(opt->path, db));

@@ -714,7 +714,7 @@ TEST(CliExport, EveryFormatWritesItsFiles) {
       {"csv", dir / "t", {dir / "t_coefficients.csv", dir / "t_excitation.csv", dir / "t_rao.csv", dir / "t_matrices.csv"}},
       {"gdf", dir / "m.gdf", {dir / "m.gdf"}},
       {"nemoh", dir / "m.dat", {dir / "m.dat"}},
-      {"pdstrip", dir / "pd", {dir / "pd" / "pdstrip.inp", dir / "pd" / "pdstrip.off"}}};
+      {"pdstrip", dir / "pd", {dir / "pd" / "pdstrip.inp", dir / "pd" / "pdstrip.off", dir / "pd" / "pdstrip-export.txt"}}};
   for (const auto& k : cases) {
     SCOPED_TRACE(k.format);
     const CliRun r = run({"export", c.string(), "--format", k.format, "-o", k.output.string()});

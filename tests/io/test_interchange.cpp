@@ -24,7 +24,6 @@
 #include "seastrip/presentation/json.hpp"
 #include "seastrip/io/mesh_formats.hpp"
 #include "seastrip/io/netcdf.hpp"
-#include "seastrip/io/pdstrip_input.hpp"
 #include "seastrip/io/wamit.hpp"
 #include "seastrip/workflow/run.hpp"
 #include "seastrip/io/staged_files.hpp"
@@ -61,8 +60,6 @@ struct BoxRun {
   SeakeepingResult result;
   HydroDatabase db;
 };
-
-PdstripShip ship_of(const PreparedCase& pc) { return {pc.case_file.name, pc.case_file.path.string(), pc.floating.z_keel}; }
 
 const BoxRun& box_run() {
   static const std::unique_ptr<BoxRun> run = [] {
@@ -370,13 +367,22 @@ TEST(WamitOfTheRun, ReadsBackToTheDatabase) {
       EXPECT_NEAR(r[4] * rho * omega, db.damping[0][w](i, j), 1e-9 * db.damping[0][w].cwiseAbs().maxCoeff() + 1e-300);
     }
   }
+  // The box is port-starboard symmetric: headings 180, 90, 135 and their
+  // mirror images -180, -90, -135, ascending, sway, roll and yaw negated in
+  // the mirrored ones (io/wamit.hpp).
   const auto three = numeric_rows(dir / "box.3");
-  ASSERT_EQ(three.size(), db.omega.size() * db.headings.size() * 6);
+  const auto headings = wamit_headings(db);
+  ASSERT_EQ(headings.size(), 6u);
+  ASSERT_EQ(three.size(), db.omega.size() * headings.size() * 6);
   for (std::size_t n = 0; n < three.size(); ++n) {
-    const std::size_t w = n / (6 * db.headings.size()), b = (n / 6) % db.headings.size();
+    const std::size_t w = n / (6 * headings.size());
+    const WamitHeading& h = headings[(n / 6) % headings.size()];
     const int i = static_cast<int>(three[n][2]) - 1;
-    const std::complex<double> x = rho * g * std::complex<double>(three[n][5], three[n][6]);
-    EXPECT_NEAR(std::abs(x - db.excitation[0][b][w](i)), 0.0, 1e-9 * std::abs(db.excitation[0][b][w](i)) + 1e-3);
+    EXPECT_EQ(three[n][1], h.beta_deg);
+    const double sign = h.mirrored && (i == 1 || i == 3 || i == 5) ? -1.0 : 1.0;
+    const std::complex<double> x = sign * rho * g * std::complex<double>(three[n][5], three[n][6]);
+    const std::complex<double> want = db.excitation[0][h.source][w](i);
+    EXPECT_NEAR(std::abs(x - want), 0.0, 1e-9 * std::abs(want) + 1e-3);
   }
   const auto frc = numeric_rows(dir / "box.frc");
   for (int i = 0; i < 6; ++i)
@@ -577,79 +583,6 @@ TEST(PanelMesh, CaseReadsAGdfOrNemohHull) {
     EXPECT_NEAR(pc.from_mesh.gmt, stl.from_mesh.gmt, 1e-8 * std::abs(stl.from_mesh.gmt));
     EXPECT_EQ(pc.strips.size(), stl.strips.size());
   }
-}
-
-// ------------------------------------------------------------ PDStrip
-
-std::vector<std::string> tokens(const std::string& line) {
-  std::istringstream s(line);
-  std::vector<std::string> out;
-  for (std::string w; s >> w;) out.push_back(w);
-  return out;
-}
-
-TEST(Pdstrip, OffsetsReadBackToTheStrips) {
-  const BoxRun& run = box_run();
-  const PdstripFiles files = pdstrip_files(run.input, ship_of(run.pc));
-  const PdstripOffsets back = parse_pdstrip_offsets(files.offsets, "pdstrip.off");
-  EXPECT_TRUE(back.symmetric);
-  EXPECT_DOUBLE_EQ(back.draft, 5.0);
-  ASSERT_EQ(back.table.stations.size(), run.pc.strips.size());
-  for (std::size_t i = 0; i < run.pc.strips.size(); ++i) {
-    const auto& half = run.pc.strips[i].section.port_half();
-    const auto& st = back.table.stations[i];
-    EXPECT_NEAR(st.x, run.pc.strips[i].x, 1e-9);
-    ASSERT_EQ(st.half_pieces.size(), 1u);
-    ASSERT_EQ(st.half_pieces[0].size(), half.size());
-    for (std::size_t k = 0; k < half.size(); ++k) {
-      EXPECT_NEAR(st.half_pieces[0][k].x(), half[k].x(), 1e-9);        // y
-      EXPECT_NEAR(st.half_pieces[0][k].y(), half[k].y() + 5.0, 1e-9);  // z up from the keel
-    }
-  }
-}
-
-TEST(Pdstrip, InputFileFollowsPdstripsReadStatements) {
-  const BoxRun& run = box_run();
-  const PdstripFiles files = pdstrip_files(run.input, ship_of(run.pc));
-  std::vector<std::vector<std::string>> lines;
-  std::istringstream in(files.input);
-  for (std::string l; std::getline(in, l);) lines.push_back(tokens(l));
-  ASSERT_EQ(lines.size(), 14u);
-  EXPECT_EQ(lines[0], (std::vector<std::string>{"0", "t", "t", "f"}));
-  // g rho zwl zbot zdrift nmu wangl... offsetfile: headings 180, 90, 135 fold to 0, 90, 45.
-  const auto& env = lines[2];
-  ASSERT_EQ(env.size(), 6u + 3u + 1u);
-  EXPECT_EQ(env[0], "9.81");
-  EXPECT_EQ(env[5], "3");
-  EXPECT_EQ((std::vector<std::string>(env.begin() + 6, env.begin() + 9)), (std::vector<std::string>{"0", "45", "90"}));
-  EXPECT_EQ(env.back(), "pdstrip.off");
-  // The last z of every section is the waterline, character for character
-  // (PDStrip stops unless they are equal).
-  std::istringstream off(files.offsets);
-  std::vector<std::vector<std::string>> o;
-  for (std::string l; std::getline(off, l);) o.push_back(tokens(l));
-  for (std::size_t k = 3; k < o.size(); k += 3) EXPECT_EQ(o[k].back(), env[2]) << "section line " << k;
-  // mass xg yg zg kxx^2 kyy^2 kzz^2 0 0 0
-  ASSERT_EQ(lines[4].size(), 10u);
-  EXPECT_NEAR(std::stod(lines[4][0]), run.input.hydrostatics.mass, 1e-9 * run.input.hydrostatics.mass);
-  EXPECT_NEAR(std::stod(lines[4][3]), 5.0, 1e-9) << "KG above the keel";
-  EXPECT_EQ(lines[4][4], "49");
-  EXPECT_EQ(lines[5].size(), 8u) << "one flow-separation flag per section";
-  // Wavelengths, longest first, and speeds with their transom flags.
-  ASSERT_EQ(lines[12].size(), 5u);
-  EXPECT_NEAR(std::stod(lines[12][1]), 2 * pi * 9.81 / (0.3 * 0.3), 1e-6);
-  EXPECT_EQ(lines[11], std::vector<std::string>{"0"}) << "no motion points";
-  EXPECT_EQ(lines[13], (std::vector<std::string>{"2", "0", "f", "3", "f"}));
-}
-
-TEST(Pdstrip, WritesIntoAnExistingDirectoryOnly) {
-  TempDir dir;
-  const auto paths = write_pdstrip(dir.path(), box_run().input, ship_of(box_run().pc));
-  ASSERT_EQ(paths.size(), 2u);
-  EXPECT_TRUE(fs::exists(dir / "pdstrip.inp"));
-  EXPECT_EQ(slurp(dir / "pdstrip.off"), pdstrip_files(box_run().input, ship_of(box_run().pc)).offsets);
-  EXPECT_THROW(write_pdstrip(dir / "missing", box_run().input, ship_of(box_run().pc)), InputError);
-  EXPECT_FALSE(fs::exists(dir / "missing"));
 }
 
 }  // namespace

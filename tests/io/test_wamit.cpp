@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <fstream>
@@ -17,6 +19,7 @@
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/io/wamit.hpp"
+#include "seastrip/workflow/run.hpp"
 #include "temp_dir.hpp"
 
 namespace seastrip::io {
@@ -90,6 +93,14 @@ Synthetic synthetic() {
   return c;
 }
 
+// The made-up numbers are no mirror images of each other, so the database is
+// marked as of an asymmetric hull: only the computed headings are written.
+HydroDatabase database(const Synthetic& c) {
+  HydroDatabase db = make_database(c.input, c.result);
+  db.port_starboard_symmetric = false;
+  return db;
+}
+
 // Relative to the printed 10 significant digits.
 void expect_close(double got, double want, const std::string& what) {
   EXPECT_NEAR(got, want, 1e-9 * std::abs(want) + 1e-300) << what;
@@ -99,7 +110,7 @@ void expect_close(double got, double want, const std::string& what) {
 TEST(Wamit, FilesReadBackToTheRun) {
   TempDir dir;
   const Synthetic c = synthetic();
-  const auto paths = write_wamit(dir / "barge", make_database(c.input, c.result));
+  const auto paths = write_wamit(dir / "barge", database(c));
   ASSERT_EQ(paths.size(), 5u);
   const double rho = 1025.0, g = 9.81;
 
@@ -142,13 +153,14 @@ TEST(Wamit, FilesReadBackToTheRun) {
     const Rows rows = read_rows(dir / (std::string("barge") + ext));
     ASSERT_EQ(rows.size(), 3u * 2u * 6u) << ext;
     std::size_t n = 0;
+    // Headings ascending within a period: 90 (index 1), then 180 (index 0).
     for (std::size_t w = 0; w < 3; ++w)
-      for (std::size_t b = 0; b < 2; ++b)
+      for (std::size_t b : {1u, 0u})
         for (int i = 0; i < 6; ++i, ++n) {
           const auto& r = rows[n];
           ASSERT_EQ(r.size(), 7u);
           expect_close(r[0], 2 * pi / c.input.omega[w], "PER");
-          expect_close(r[1], c.input.headings[b] * 180.0 / pi, "BETA");
+          EXPECT_EQ(r[1], b == 0 ? 180.0 : 90.0) << "BETA";
           EXPECT_EQ(mode(r[2]), i);
           const std::complex<double> x{r[5], r[6]};
           expect_close(r[3], std::abs(x), "Mod");
@@ -174,7 +186,7 @@ TEST(Wamit, FilesReadBackToTheRun) {
 TEST(Wamit, NondimensionalisedWithTheLength) {
   TempDir dir;
   const Synthetic c = synthetic();
-  write_wamit(dir / "b", make_database(c.input, c.result), 2.0);
+  write_wamit(dir / "b", database(c), 2.0);
   const double rho = 1025.0, g = 9.81;
   const auto& m = c.result.radiation[0][2];  // omega 0.8
   const double per = std::stod(fmt::format("{:.9E}", 2 * pi / 0.8));
@@ -191,14 +203,16 @@ TEST(Wamit, NondimensionalisedWithTheLength) {
 
   const Rows three = read_rows(dir / "b.3");
   const Rows four = read_rows(dir / "b.4");
-  // First period (omega 1.2), first heading: rows 0..5 are modes 1..6.
+  // First period (omega 1.2), heading 180 (the second in the file, after 90):
+  // rows 6..11 are modes 1..6.
+  ASSERT_EQ(three[8][1], 180.0);
   const auto& x = c.result.excitation[0][0][0].total();
-  expect_close(three[2][5], x(2).real() / (rho * g * 4.0), "Re X3 / rho g A L^2");
-  expect_close(three[4][6], x(4).imag() / (rho * g * 8.0), "Im X5 / rho g A L^3");
+  expect_close(three[8][5], x(2).real() / (rho * g * 4.0), "Re X3 / rho g A L^2");
+  expect_close(three[10][6], x(4).imag() / (rho * g * 8.0), "Im X5 / rho g A L^3");
   const auto& xi = c.result.motion[0][0][0];
-  expect_close(four[2][3], std::abs(xi(2)), "|xi3| / (A / L^0)");
-  expect_close(four[4][3], std::abs(xi(4)) * 2.0, "|xi5| / (A / L)");
-  expect_close(four[4][4], std::arg(xi(4)) * 180.0 / pi, "phase unchanged by L");
+  expect_close(four[8][3], std::abs(xi(2)), "|xi3| / (A / L^0)");
+  expect_close(four[10][3], std::abs(xi(4)) * 2.0, "|xi5| / (A / L)");
+  expect_close(four[10][4], std::arg(xi(4)) * 180.0 / pi, "phase unchanged by L");
 
   std::map<std::pair<int, int>, double> cbar;
   for (const auto& r : read_rows(dir / "b.hst")) cbar[{mode(r[0]), mode(r[1])}] = r[2];
@@ -211,7 +225,7 @@ TEST(Wamit, NondimensionalisedWithTheLength) {
 TEST(Wamit, InfiniteFrequencyRowFromTheSectionLimit) {
   TempDir dir;
   const Synthetic c = synthetic();
-  HydroDatabase db = make_database(c.input, c.result);
+  HydroDatabase db = database(c);
   Matrix6d inf = Matrix6d::Zero();
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) inf(i, j) = 3.0e4 * (i + 1) + 17.0 * (j - 2) * std::pow(10.0, i + j);
@@ -233,7 +247,7 @@ TEST(Wamit, InfiniteFrequencyRowFromTheSectionLimit) {
 TEST(Wamit, ForceControlFileReadsBack) {
   TempDir dir;
   const Synthetic c = synthetic();
-  write_wamit(dir / "b", make_database(c.input, c.result));
+  write_wamit(dir / "b", database(c));
   std::ifstream in(dir / "b.frc");
   std::string header;
   std::getline(in, header);
@@ -265,10 +279,10 @@ TEST(Wamit, ForceControlFileReadsBack) {
 TEST(Wamit, NeedsAZeroSpeed) {
   Synthetic c = synthetic();
   c.input.speeds = {5.0};
-  EXPECT_THROW(wamit_files(make_database(c.input, c.result)), InputError);
+  EXPECT_THROW(wamit_files(database(c)), InputError);
   c = synthetic();
-  EXPECT_THROW(wamit_files(make_database(c.input, c.result), 0.0), InputError);
-  EXPECT_THROW(wamit_files(make_database(c.input, c.result), -1.0), InputError);
+  EXPECT_THROW(wamit_files(database(c), 0.0), InputError);
+  EXPECT_THROW(wamit_files(database(c), -1.0), InputError);
 }
 
 TEST(Wamit, ZeroSpeedNeedNotComeFirst) {
@@ -281,15 +295,167 @@ TEST(Wamit, ZeroSpeedNeedNotComeFirst) {
   c.result.radiation = {moving, one.result.radiation[0]};
   c.result.excitation = {one.result.excitation[0], one.result.excitation[0]};
   c.result.motion = {one.result.motion[0], one.result.motion[0]};
-  EXPECT_EQ(wamit_files(make_database(c.input, c.result)).added_mass_damping,
-            wamit_files(make_database(one.input, one.result)).added_mass_damping);
+  EXPECT_EQ(wamit_files(database(c)).added_mass_damping,
+            wamit_files(database(one)).added_mass_damping);
 }
 
 TEST(Wamit, BadDirectoryFailsAndLeavesNoFile) {
   TempDir dir;
   const Synthetic c = synthetic();
-  EXPECT_THROW(write_wamit(dir / "missing" / "barge", make_database(c.input, c.result)), InputError);
+  EXPECT_THROW(write_wamit(dir / "missing" / "barge", database(c)), InputError);
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+// ------------------------------------------------------------ headings
+
+// The .3 rows of one file as (BETA, mode) -> (PER -> complex value).
+using Table = std::map<std::pair<double, int>, std::map<double, std::complex<double>>>;
+Table table(const Rows& rows) {
+  Table t;
+  for (const auto& r : rows) t[{r[1], mode(r[2])}][r[0]] = {r[5], r[6]};
+  return t;
+}
+
+std::vector<double> betas(const Rows& rows) {
+  std::vector<double> out;
+  for (const auto& r : rows)
+    if (std::find(out.begin(), out.end(), r[1]) == out.end()) out.push_back(r[1]);
+  return out;
+}
+
+const std::array<double, 6> kMirror = {1, -1, 1, -1, 1, -1};  // surge..yaw under y -> -y
+
+// A symmetric hull computed over 0..180 deg: the files cover -180..180, each
+// mirrored heading the computed one with sway, roll and yaw negated.
+TEST(WamitHeadings, SymmetricHullCoversMinus180To180) {
+  TempDir dir;
+  Synthetic c = synthetic();
+  c.input.headings = {pi, pi / 2};
+  HydroDatabase db = make_database(c.input, c.result);
+  ASSERT_TRUE(db.port_starboard_symmetric) << "no asymmetric section and G on the centreplane";
+  EXPECT_TRUE(wamit_warnings(db).empty());
+  write_wamit(dir / "s", db);
+  for (const char* ext : {".3", ".4"}) {
+    const Rows rows = read_rows(dir / (std::string("s") + ext));
+    ASSERT_EQ(rows.size(), 3u * 4u * 6u) << ext;
+    // Ascending in every period, first and last period alike.
+    EXPECT_EQ(betas(rows), (std::vector<double>{-180.0, -90.0, 90.0, 180.0})) << ext;
+    for (std::size_t n = 0; n + 6 < rows.size(); n += 6)
+      if (rows[n][0] == rows[n + 6][0]) {
+        EXPECT_LT(rows[n][1], rows[n + 6][1]) << ext << " row " << n;
+      }
+    const Table t = table(rows);
+    for (auto [mirrored, computed] : {std::pair{-180.0, 180.0}, std::pair{-90.0, 90.0}})
+      for (int i = 0; i < 6; ++i)
+        for (const auto& [per, x] : t.at({computed, i})) {
+          const std::complex<double> m = t.at({mirrored, i}).at(per);
+          EXPECT_EQ(m, kMirror[static_cast<std::size_t>(i)] * x) << ext << " beta " << mirrored << " mode " << i + 1;
+        }
+  }
+}
+
+// Heading 0 is its own mirror; a computed heading is never replaced by a mirrored one.
+TEST(WamitHeadings, ComputedHeadingsWinAndZeroIsNotRepeated) {
+  Synthetic c = synthetic();
+  c.input.headings = {0.0, -pi / 2};
+  const HydroDatabase db = make_database(c.input, c.result);
+  const auto h = wamit_headings(db);
+  ASSERT_EQ(h.size(), 3u);
+  EXPECT_EQ(h[0].beta_deg, -90.0);
+  EXPECT_FALSE(h[0].mirrored);
+  EXPECT_EQ(h[1].beta_deg, 0.0);
+  EXPECT_FALSE(h[1].mirrored);
+  EXPECT_EQ(h[2].beta_deg, 90.0);
+  EXPECT_TRUE(h[2].mirrored);
+  EXPECT_EQ(h[2].source, 1u);
+  // Headings beyond 180 are reduced into (-180, 180]: 270 is -90.
+  c.input.headings = {1.5 * pi, pi};
+  const auto g = wamit_headings(make_database(c.input, c.result));
+  ASSERT_EQ(g.size(), 4u);
+  EXPECT_EQ(g.front().beta_deg, -180.0);
+  EXPECT_EQ(g[1].beta_deg, -90.0);
+  EXPECT_FALSE(g[1].mirrored);
+  EXPECT_EQ(g.back().beta_deg, 180.0);
+  EXPECT_FALSE(g.back().mirrored);
+}
+
+// One asymmetric wetted section makes the hull asymmetric: only the computed
+// headings go out, and the warning says which range they cover.
+TEST(WamitHeadings, AsymmetricHullKeepsTheComputedHeadingsAndWarns) {
+  TempDir dir;
+  Synthetic c = synthetic();
+  c.input.headings = {pi, pi / 2};
+  const Section symmetric = section_from_port_half({{0.0, -2.0}, {3.0, -2.0}, {3.0, 0.0}});
+  // A right triangle: deep at starboard, shallow at port.
+  const Section skew = make_section({WettedContour{{{-3.0, 0.0}, {-3.0, -2.0}, {3.0, 0.0}}, false}});
+  ASSERT_TRUE(symmetric.symmetric);
+  ASSERT_FALSE(skew.symmetric);
+  ASSERT_FALSE(skew.mirror_symmetric);
+  c.input.strips = {Strip{-1.0, 2.0, symmetric}, Strip{1.0, 2.0, symmetric}};
+  EXPECT_TRUE(make_database(c.input, c.result).port_starboard_symmetric);
+  c.input.strips.push_back(Strip{3.0, 2.0, skew});
+  const HydroDatabase db = make_database(c.input, c.result);
+  EXPECT_FALSE(db.port_starboard_symmetric);
+  const auto warnings = wamit_warnings(db);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("not port-starboard symmetric"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("90 to 180 deg"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("analysis.headings_deg"), std::string::npos) << warnings[0];
+  write_wamit(dir / "a", db);
+  EXPECT_EQ(betas(read_rows(dir / "a.3")), (std::vector<double>{90.0, 180.0}));
+  EXPECT_EQ(betas(read_rows(dir / "a.4")), (std::vector<double>{90.0, 180.0}));
+  // G off the centreplane is asymmetric too.
+  c.input.strips.pop_back();
+  c.input.hydrostatics.centre_of_gravity.y() = 0.1;
+  EXPECT_FALSE(make_database(c.input, c.result).port_starboard_symmetric);
+}
+
+// The mirrored rows against a direct computation at the negative headings: the
+// North Sea barge (close-fit, KG above the waterline, so sway-roll coupled)
+// run over 0..180 deg and, separately, at -30, -60, -90, -120, -150 deg.
+std::string barge_case(const std::string& headings) {
+  const auto mesh = std::filesystem::path(SEASTRIP_SOURCE_DIR) / "hulls" / "north-sea-barge" / "barge.stl";
+  return "name: barge-headings\nhull:\n  mesh: " + mesh.string() +
+         "\nloading:\n  draft: 4.0\n  kg: 6.7\n  gyration: {roll: 9.6, pitch: 22.86, yaw: 22.86}\n"
+         "analysis:\n  method: closefit\n  strips: 12\n  omega: [0.35, 0.55, 0.7, 0.9, 1.3]\n"
+         "  headings_deg: " + headings + "\n  speeds: [0.0]\n"
+         "  roll_damping: {critical_fraction: 0.05}\n";
+}
+
+TEST(WamitHeadings, MirroredRowsEqualADirectComputation) {
+  TempDir dir;
+  const auto source = std::filesystem::path(SEASTRIP_SOURCE_DIR) / "barge-headings.yaml";
+  const auto half = workflow::run_case(workflow::parse_case(barge_case("[0, 30, 60, 90, 120, 150, 180]"), source));
+  const auto direct = workflow::run_case(workflow::parse_case(barge_case("[-30, -60, -90, -120, -150]"), source));
+  const HydroDatabase hdb = workflow::hydro_database(half, false);
+  ASSERT_TRUE(hdb.port_starboard_symmetric);
+  write_wamit(dir / "half", hdb);
+  HydroDatabase ddb = workflow::hydro_database(direct, false);
+  ddb.port_starboard_symmetric = false;  // only what was computed, not its mirror images
+  write_wamit(dir / "direct", ddb);
+  for (const char* ext : {".3", ".4"}) {
+    const Rows rows = read_rows(dir / (std::string("half") + ext));
+    const std::vector<double> span = betas(rows);
+    EXPECT_EQ(span, (std::vector<double>{-180, -150, -120, -90, -60, -30, 0, 30, 60, 90, 120, 150, 180})) << ext;
+    const Table mirrored = table(rows);
+    const Table computed = table(read_rows(dir / (std::string("direct") + ext)));
+    ASSERT_EQ(computed.size(), 5u * 6u);
+    for (int i = 0; i < 6; ++i) {
+      // Scale: the largest value of this mode over all headings and periods.
+      double scale = 0.0;
+      for (const auto& [key, by_period] : mirrored)
+        if (key.second == i)
+          for (const auto& [per, x] : by_period) scale = std::max(scale, std::abs(x));
+      ASSERT_GT(scale, 0.0);
+      for (double beta : {-30.0, -60.0, -90.0, -120.0, -150.0})
+        for (const auto& [per, x] : computed.at({beta, i})) {
+          const std::complex<double> m = mirrored.at({beta, i}).at(per);
+          // Both are 10-digit prints of the same physics: 1e-8 of the mode's scale.
+          EXPECT_LE(std::abs(m - x), 1e-8 * scale)
+              << ext << " beta " << beta << " mode " << i + 1 << " PER " << per << ": mirrored " << m << " direct " << x;
+        }
+    }
+  }
 }
 
 }  // namespace

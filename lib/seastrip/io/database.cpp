@@ -46,6 +46,10 @@ HydroDatabase make_database(const SeakeepingInput& input, const SeakeepingResult
   db.mass = input.hydrostatics.mass;
   db.displaced_volume = input.hydrostatics.volume;
   db.strip_count = input.strips.size();
+  db.port_starboard_symmetric = input.hydrostatics.centre_of_gravity.y() == 0.0;
+  for (const Strip& strip : input.strips)
+    if (!strip.section.empty() && !strip.section.symmetric && !strip.section.mirror_symmetric)
+      db.port_starboard_symmetric = false;
   db.omega = input.omega;
   db.headings = input.headings;
   db.speeds = input.speeds;

@@ -55,6 +55,10 @@ struct HydroDatabase {
   Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();  // G in the body frame [m]; all matrices about it
   double mass = 0.0;              // [kg]
   double displaced_volume = 0.0;  // [m^3]
+  // Every wetted section mirror-symmetric about y = 0 and G on the centreplane:
+  // then the results at heading -beta are those at beta with sway, roll and yaw
+  // negated (the WAMIT writer uses it to cover -180..180 deg).
+  bool port_starboard_symmetric = false;
 
   // Axes.
   std::vector<double> omega;     // wave frequencies [rad/s], as the case gives them (not necessarily sorted)

@@ -46,7 +46,57 @@ void complex_row(std::string& out, double period, double beta_deg, int mode, std
          number(std::arg(x) * deg) + number(x.real()) + number(x.imag()) + "\n";
 }
 
+// Sign of mode i under the mirror y -> -y (wamit.hpp): sway, roll and yaw change sign.
+double mirror_sign(int i) {
+  const Dof d = static_cast<Dof>(i);
+  return d == Dof::sway || d == Dof::roll || d == Dof::yaw ? -1.0 : 1.0;
+}
+
+// Headings closer than this [deg] are the same heading.
+constexpr double kSameHeadingDeg = 1e-6;
+
+// A heading [rad] as WAMIT's BETA in (-180, 180] deg. Headings are given in
+// degrees, so the rounding of the conversion (pi * 180 / pi = 180 + 3e-14) is
+// taken off: head seas are 180, not -179.99999999999997.
+double beta_deg(double heading) {
+  double beta = std::remainder(heading * deg, 360.0);
+  if (std::abs(beta - std::round(beta)) < 1e-9) beta = std::round(beta);
+  return beta == -180.0 ? 180.0 : beta;
+}
+
+
 }  // namespace
+
+std::vector<WamitHeading> wamit_headings(const HydroDatabase& db) {
+  std::vector<WamitHeading> out;
+  auto has = [&](double beta) {
+    return std::any_of(out.begin(), out.end(),
+                       [&](const WamitHeading& h) { return std::abs(h.beta_deg - beta) < kSameHeadingDeg; });
+  };
+  for (std::size_t b = 0; b < db.headings.size(); ++b) {
+    if (!has(beta_deg(db.headings[b]))) out.push_back({beta_deg(db.headings[b]), b, false});
+  }
+  if (db.port_starboard_symmetric) {
+    const std::size_t computed = out.size();
+    for (std::size_t h = 0; h < computed; ++h) {
+      const WamitHeading c = out[h];
+      if (!has(-c.beta_deg)) out.push_back({-c.beta_deg, c.source, true});  // 0 is its own mirror
+    }
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const WamitHeading& a, const WamitHeading& b) { return a.beta_deg < b.beta_deg; });
+  return out;
+}
+
+std::vector<std::string> wamit_warnings(const HydroDatabase& db) {
+  if (db.port_starboard_symmetric || db.headings.empty()) return {};
+  const auto h = wamit_headings(db);
+  return {fmt::format(
+      "WAMIT export: the hull is not port-starboard symmetric, so the .3 and .4 files hold only the computed "
+      "headings ({:.6g} to {:.6g} deg, {} of them) and no mirrored ones; HydroDyn stops on a wave heading outside "
+      "them: give every heading the files must cover in analysis.headings_deg",
+      h.front().beta_deg, h.back().beta_deg, h.size())};
+}
 
 void check_wamit_export(const SeakeepingInput& input, double length) {
   check_length(length);
@@ -90,16 +140,20 @@ WamitFiles wamit_files(const HydroDatabase& db, double length) {
                                 number(B[w](i, j) / (rho * std::pow(L, 3 + rotations(i, j)) * omega)) + "\n";
   }
 
-  // .3 and .4, per period then heading, as WAMIT orders them.
+  // .3 and .4, per period then heading, as WAMIT orders them; mirrored
+  // headings carry the mirror image of their source heading (wamit.hpp).
+  const std::vector<WamitHeading> headings = wamit_headings(db);
+  for (const WamitHeading& h : headings) f.headings_deg.push_back(h.beta_deg);
   for (std::size_t w = 0; w < db.omega.size(); ++w) {
     const double period = 2 * std::numbers::pi / db.omega[w];
-    for (std::size_t b = 0; b < db.headings.size(); ++b) {
-      const Vector6cd& x = db.excitation.at(s).at(b).at(w);
-      const Vector6cd& xi = db.rao.at(s).at(b).at(w);
+    for (const WamitHeading& h : headings) {
+      const Vector6cd& x = db.excitation.at(s).at(h.source).at(w);
+      const Vector6cd& xi = db.rao.at(s).at(h.source).at(w);
       for (int i = 0; i < 6; ++i) {
-        complex_row(f.excitation, period, db.headings[b] * deg, i,
-                    x(i) / (rho * g * std::pow(L, is_rotation(i) ? 3 : 2)));
-        complex_row(f.motions, period, db.headings[b] * deg, i, xi(i) * (is_rotation(i) ? L : 1.0));
+        const double sign = h.mirrored ? mirror_sign(i) : 1.0;
+        complex_row(f.excitation, period, h.beta_deg, i,
+                    sign * x(i) / (rho * g * std::pow(L, is_rotation(i) ? 3 : 2)));
+        complex_row(f.motions, period, h.beta_deg, i, sign * xi(i) * (is_rotation(i) ? L : 1.0));
       }
     }
   }

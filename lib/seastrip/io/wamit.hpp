@@ -28,6 +28,18 @@
 // Only the zero-speed results go out: WAMIT files describe a body without
 // forward speed.
 //
+// Headings: BETA is the computed heading reduced to [-180, 180] deg, rows in
+// ascending BETA within each period. For a port-starboard symmetric hull
+// (HydroDatabase::port_starboard_symmetric) the mirror image -BETA of every
+// computed heading is written too (180 also as -180), so the files cover
+// -180..180 deg when the case covers 0..180 (HydroDyn stops on a wave heading
+// outside the files' range). Mirroring y -> -y maps a wave of heading beta
+// onto one of heading -beta and negates the y components of forces and
+// motions and the x and z components of moments and rotations (docs/conventions.md#wamit):
+// X_i(-beta) = s_i X_i(beta), s = (+1, -1, +1, -1, +1, -1) for surge..yaw.
+// A computed heading is never replaced by a mirrored one. For an asymmetric
+// hull only the computed headings go out, and wamit_warnings says so.
+//
 // The PER = -1 (zero frequency) and PER = 0 (infinite frequency) rows of .1,
 // which HydroDyn requires: PER = 0 carries the strip integral of the section
 // model's infinite-frequency added mass when the database has it
@@ -52,7 +64,24 @@ struct WamitFiles {
   std::string motions;             // .4
   std::string stiffness;           // .hst
   std::string force_control;       // .frc
+  std::vector<double> headings_deg;  // BETA of the .3/.4 rows, ascending (computed and mirrored)
 };
+
+// One heading of the .3/.4 files: BETA [deg] and the database heading it comes
+// from, mirrored (the sway, roll, yaw signs flipped) or as computed.
+struct WamitHeading {
+  double beta_deg = 0.0;
+  std::size_t source = 0;
+  bool mirrored = false;
+};
+
+// The headings the files hold, ascending (see the header comment).
+std::vector<WamitHeading> wamit_headings(const HydroDatabase& db);
+
+// What a user of the files must know: for a hull that is not port-starboard
+// symmetric, that only the computed headings are in .3/.4 and which range they
+// cover. Empty otherwise. The CLI prints them with the run's warnings.
+std::vector<std::string> wamit_warnings(const HydroDatabase& db);
 
 // Throws InputError when the run cannot go to WAMIT files: no zero speed, no
 // frequency, or a length that is not positive. Lets a caller fail before a run.
