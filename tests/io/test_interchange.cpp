@@ -1,6 +1,6 @@
 // Interchange files (docs/conventions.md#interchange-formats): the hydrodynamic database of a small box run,
 // written as netCDF (opened again with the netCDF C library), CSV, WAMIT/Nemoh
-// meshes and PDStrip input, each read back and compared with what was written;
+// meshes (PDStrip input: test_pdstrip.cpp), each read back and compared with what was written;
 // and failures (missing or unwritable directories) that leave no file behind.
 #include <gtest/gtest.h>
 #include <netcdf.h>

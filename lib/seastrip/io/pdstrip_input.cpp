@@ -284,7 +284,7 @@ PdstripFiles pdstrip_files(const SeakeepingInput& input, const PdstripShip& ship
   n += "Headings: seastrip's headings (direction of travel from +x towards port, 180 = head seas) are PDStrip's "
        "wave angles mu; pdstrip.inp lists them folded into [-90, 90] deg and PDStrip adds 180 - angle itself.\n\n";
   n += fmt::format(
-      "Sections: {} sections, {}: the {} wetted strips' sections at their centres and the first and last of them "
+      "Sections: {} sections, {}: {} strips' sections at their centres and the first and last of them "
       "again at the ends of the wetted length (x = {} and {} m), because PDStrip integrates between its first and "
       "last section with the trapezoidal rule. PDStrip's ship: volume {:.6g} m^3 against seastrip's strips {:.6g} "
       "m^3 ({:+.3g}%; equal for equal strips).\n",
@@ -292,10 +292,11 @@ PdstripFiles pdstrip_files(const SeakeepingInput& input, const PdstripShip& ship
       f.pdstrip_volume,
       f.strip_volume, f.strip_volume > 0.0 ? 100.0 * (f.pdstrip_volume / f.strip_volume - 1.0) : 0.0);
   if (!f.left_out.empty()) {
-    n += "Left out: the sections of strip";
-    for (std::size_t i : f.left_out) n += fmt::format(" {} (x = {})", i + 1, num(strips[i].x));
-    n += " fail PDStrip's discretisation test however fine their points (too thin at the keel), so the end "
-         "sections stand further out by the left-out strips' volume over their area.\n";
+    n += f.left_out.size() == 1 ? "Left out: the section of strip" : "Left out: the sections of strips";
+    for (std::size_t j = 0; j < f.left_out.size(); ++j)
+      n += fmt::format("{} {} (x = {} m)", j == 0 ? "" : ",", f.left_out[j] + 1, num(strips[f.left_out[j]].x));
+    n += ": PDStrip's discretisation test fails on them however fine their points (a keel too sharp), so the "
+         "end sections stand further out by the left-out strips' volume over their area.\n";
   }
   if (f.subdivided > 0)
     n += fmt::format("{} section(s) had their longest segments split (the contour unchanged) to pass PDStrip's "
