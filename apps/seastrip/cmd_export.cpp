@@ -141,10 +141,13 @@ void add_export_command(CLI::App& app) {
             opt->wamit_length);
         if (!headings.empty())
           std::cout << fmt::format(
-              "headings {:.6g} to {:.6g} deg ({} computed, {} mirrored from the port-starboard symmetric hull)\n",
-              headings.front().beta_deg, headings.back().beta_deg,
+              "headings {:.6g} to {:.6g} deg: {} computed, {}\n", headings.front().beta_deg, headings.back().beta_deg,
               std::count_if(headings.begin(), headings.end(), [](const io::WamitHeading& h) { return !h.mirrored; }),
-              std::count_if(headings.begin(), headings.end(), [](const io::WamitHeading& h) { return h.mirrored; }));
+              db.port_starboard_symmetric
+                  ? fmt::format("{} mirrored (the hull is port-starboard symmetric)",
+                                std::count_if(headings.begin(), headings.end(),
+                                              [](const io::WamitHeading& h) { return h.mirrored; }))
+                  : std::string("none mirrored (the hull is not port-starboard symmetric)"));
       }
         break;
       case ExportFormat::netcdf:

@@ -562,8 +562,8 @@ SeakeepingInput three_strips(const std::vector<Point2>& end_section) {
     for (const Point2& p : keel_up) c[0].points.emplace_back(p.x(), p.y() - 4.0);  // waterline z = 0
     return make_section(c);
   };
-  in.strips = {Strip{-10.0, 10.0, section(end_section)}, Strip{0.0, 10.0, section(box(3.0, 4.0, 1))},
-               Strip{10.0, 10.0, section(box(3.0, 4.0, 1))}};
+  in.strips = {Strip{-10.0, 10.0, section(end_section)}, Strip{0.0, 10.0, section(box(3.0, 4.0, 4))},
+               Strip{10.0, 10.0, section(box(3.0, 4.0, 4))}};
   return in;
 }
 
@@ -582,6 +582,25 @@ TEST(PdstripSectionTest, ThinEndSectionIsSubdivided) {
   }
   EXPECT_GT(r.sections[0].y.size(), 4u);
   EXPECT_EQ(r.sections[0].y.size(), r.sections[1].y.size()) << "the end section is the first strip's";
+  EXPECT_NEAR(f.pdstrip_volume, f.strip_volume, 1e-9 * f.strip_volume);
+}
+
+// Segments longer than about the draft stop PDStrip's section solver at its
+// highest frequency (k = 50 / draft, k x length <= 51): they are halved.
+TEST(PdstripSectionTest, LongSegmentsAreHalved) {
+  SeakeepingInput in = three_strips(box(3.0, 4.0, 4));
+  for (Strip& s : in.strips) {
+    std::vector<WettedContour> c{WettedContour{}};
+    for (const Point2& p : box(30.0, 4.0, 1)) c[0].points.emplace_back(p.x(), p.y() - 4.0);  // a 60 m flat bottom
+    s.section = make_section(c);
+  }
+  const PdstripFiles f = pdstrip_files(in, {"wide", "wide.yaml", -4.0});
+  EXPECT_EQ(f.subdivided, 3u);
+  const PdstripRead r = read_like_pdstrip(f.input, f.offsets);
+  const double k_max = 50.0 / r.tg;
+  for (const OffsetSection& s : r.sections)
+    for (std::size_t i = 0; i + 1 < s.y.size(); ++i)
+      EXPECT_LE(k_max * std::hypot(s.y[i + 1] - s.y[i], s.z[i + 1] - s.z[i]), 51.0) << "x " << s.x << " segment " << i;
   EXPECT_NEAR(f.pdstrip_volume, f.strip_volume, 1e-9 * f.strip_volume);
 }
 

@@ -50,6 +50,12 @@ double contour_area(const std::vector<Point2>& c) {
   return 0.5 * a;
 }
 
+double longest_segment(const std::vector<Point2>& c) {
+  double l = 0.0;
+  for (std::size_t k = 0; k + 1 < c.size(); ++k) l = std::max(l, (c[k + 1] - c[k]).norm());
+  return l;
+}
+
 // Splits the longest segment of the contour in two (the contour is unchanged).
 void split_longest(std::vector<Point2>& c) {
   std::size_t longest = 0;
@@ -129,6 +135,8 @@ PdstripFiles pdstrip_files(const SeakeepingInput& input, const PdstripShip& ship
   std::vector<Written> wetted_sections;
   std::size_t first = strips.size(), last = 0;
   std::vector<std::size_t> leading_dropped, trailing_dropped;  // strips PDStrip's test rejects, at the ends
+  const double max_segment =
+      0.99 * 51.0 / wavenumber(std::sqrt(50.0 * input.environment.g / draft), input.environment);
   for (std::size_t i = 0; i < strips.size(); ++i) {
     const Section& s = strips[i].section;
     if (s.empty()) continue;  // a strip above the water has no wetted section to give
@@ -150,6 +158,17 @@ PdstripFiles pdstrip_files(const SeakeepingInput& input, const PdstripShip& ship
                        fmt::format("{} points on the section, more than PDStrip's {} (a full section's mirror included)",
                                    points.size(), kMaxPoints));
     bool subdivided = false;
+    // PDStrip's section solver stops ("Frequency too high") where k |(dz, dy sin mu)| > 51 on a segment at
+    // its highest section frequency, omega^2 tg / g = 50: longer segments are halved first.
+    while (longest_segment(points) > max_segment) {
+      if (points.size() >= limit)
+        throw InputError(where, strip,
+                         fmt::format("segments longer than PDStrip's {:.4g} m at its highest section frequency even "
+                                     "subdivided to {} points",
+                                     max_segment, points.size()));
+      split_longest(points);
+      subdivided = true;
+    }
     bool suitable = pdstrip_suitable(points, half);
     for (std::vector<Point2> finer = points; !suitable && finer.size() < limit;) {
       split_longest(finer);

@@ -25,6 +25,10 @@
 // PDStrip's trapezoid over these sections is seastrip's strip sum exactly
 // (sum of A dx), the same volume, centre of buoyancy and waterplane moments.
 //
+// PDStrip solves the sections at 52 frequencies up to omega^2 T / g = 50 (T
+// the draft) and stops ("Frequency too high") on a segment longer than about
+// 51 / k there, about the draft: longer segments are halved first.
+//
 // PDStrip's section test (its "Unsuitable section discretisation" stop): the
 // source of each contour segment, 1/20 of the segment length inside it from
 // the segment's midpoint, must lie inside the section contour closed above the
