@@ -35,7 +35,7 @@ constexpr double pi = std::numbers::pi;
 
 // ------------------------------------------------------------ list-directed reader
 
-// Fortran list-directed input as PDStrip's `read(u,*)` uses it, for the items
+// Fortran list-directed input as PDStrip's list-directed reads use it, for the items
 // the export writes (no repeat counts, no quoted strings, no null values: any
 // of those is an error here, so the export cannot lean on them).
 class ListDirected {
@@ -92,7 +92,7 @@ class ListDirected {
   }
   std::string word(const std::string& what) { return token(what); }
 
-  // read(u,'(a)'): the whole next record as text.
+  // A character read with format (a): the whole next record as text.
   std::string record(const std::string& what) {
     if (next_ >= records_.size()) fail(what, "end of file");
     return records_[next_++];
@@ -173,43 +173,43 @@ struct PdstripRead {
 PdstripRead read_like_pdstrip(const std::string& inp, const std::string& off) {
   PdstripRead r;
   ListDirected in(inp, "pdstrip.inp");
-  in.begin();  // read(5,*)npres,lsect,ltrans,lsign
+  in.begin();  // record: npres lsect ltrans lsign
   r.npres = in.integer("npres");
   r.lsect = in.logical("lsect");
   r.ltrans = in.logical("ltrans");
   r.lsign = in.logical("lsign");
   in.end();
-  r.title = in.record("title");  // read(5,'(a)')text
-  in.begin();  // read(5,*)g,rho,zwl,zbot,zdrift
+  r.title = in.record("title");  // the title, a whole record
+  in.begin();  // record: g rho zwl zbot zdrift
   r.g = in.real("g");
   r.rho = in.real("rho");
   r.zwl = in.real("zwl");
   r.zbot = in.real("zbot");
   r.zdrift = in.real("zdrift");
   in.end();
-  in.begin();  // read(5,*)nmu,wangl(1:nmu)
+  in.begin();  // record: nmu, then nmu wave angles
   const int nmu = in.integer("nmu");
   for (int i = 0; i < nmu; ++i) r.wangl.push_back(in.real("wangl"));
   in.end();
-  in.begin();  // read(5,*)offsetfile
+  in.begin();  // record: the offset file's name
   r.offsetfile = in.word("offsetfile");
   in.end();
 
   ListDirected o(off, "offsets");
-  o.begin();  // read(9,*)nse,sym,tg
+  o.begin();  // offsets record: nse sym tg
   r.nse = o.integer("nse");
   r.sym = o.logical("sym");
   r.tg = o.real("tg");
   o.end();
   for (int s = 0; s < r.nse; ++s) {
     OffsetSection sec;
-    o.begin();  // read(9,*)x(ise),nof(ise),ngap,gap(1:ngap)
+    o.begin();  // per section: x, nof, ngap and ngap gap indices
     sec.x = o.real("x");
     const int nof = o.integer("nof");
     const int ngap = o.integer("ngap");
     for (int g = 0; g < ngap; ++g) o.integer("gap");
     o.end();
-    o.begin();  // read(9,*)yof(ise,1:nof(ise)),zof(ise,1:nof(ise))
+    o.begin();  // then nof y values and nof z values in one statement
     for (int k = 0; k < nof; ++k) sec.y.push_back(o.real("yof"));
     for (int k = 0; k < nof; ++k) sec.z.push_back(o.real("zof"));
     o.end();
@@ -217,48 +217,48 @@ PdstripRead read_like_pdstrip(const std::string& inp, const std::string& off) {
   }
   r.off_left = o.records_left();
 
-  in.begin();  // read(5,*)ls
+  in.begin();  // record: ls
   r.ls = in.logical("ls");
   in.end();
-  in.begin();  // read(5,*)mass(is),xg(is),yg(is),zg(is),thxx,thyy,thzz,thxy,thyz,thxz
+  in.begin();  // record: mass, G, six inertias per unit mass (one part: ls = f)
   for (int i = 0; i < 10; ++i) r.mass.push_back(in.real("mass data"));
   in.end();
-  in.begin();  // read(5,*)(iab(ise1),ise1=1,nse)
+  in.begin();  // record: nse flow-separation flags
   for (int s = 0; s < r.nse; ++s) r.iab.push_back(in.integer("iab"));
   in.end();
-  in.begin();  // read(5,*) steepness,maxheight
+  in.begin();  // record: steepness maxheight
   r.steepness = in.real("steepness");
   r.maxheight = in.real("maxheight");
   in.end();
   if (r.steepness > 0) throw std::runtime_error("steepness > 0 would read cdy, cdz");
-  in.begin();  // read(5,*)nfin
+  in.begin();  // record: number of fins
   r.nfin = in.integer("nfin");
   in.end();
-  in.begin();  // read(5,*)nsail
+  in.begin();  // record: number of sails
   r.nsail = in.integer("nsail");
   in.end();
-  in.begin();  // read(5,*)nforce
+  in.begin();  // record: number of motion-dependent forces
   r.nforce = in.integer("nforce");
   in.end();
-  in.begin();  // read(5,*)rml,xl,yl,zl,cablelength
+  in.begin();  // record: suspended weight, its point, cable length
   for (int i = 0; i < 5; ++i) r.suspended.push_back(in.real("suspended weight"));
   in.end();
-  in.begin();  // read(5,*)nb
+  in.begin();  // record: number of motion points
   const int nb = in.integer("nb");
   in.end();
   if (nb > 0) {
-    in.begin();  // read(5,*)(xb(ib),yb(ib),zb(ib),ib=1,nb)
+    in.begin();  // its own statement: nb points x y z
     for (int b = 0; b < nb; ++b) {
       const double x = in.real("xb"), y = in.real("yb"), z = in.real("zb");
       r.points.emplace_back(x, y, z);
     }
     in.end();
   }
-  in.begin();  // read(5,*)nom,(wavelength(iom),iom=1,nom)
+  in.begin();  // record: nom, then nom wavelengths
   const int nom = in.integer("nom");
   for (int i = 0; i < nom; ++i) r.wavelength.push_back(in.real("wavelength"));
   in.end();
-  in.begin();  // read(5,*)nv,(speed(iv),ltrwet(iv),iv=1,nv)
+  in.begin();  // record: nv, then nv pairs speed, transom wetted
   const int nv = in.integer("nv");
   for (int i = 0; i < nv; ++i) {
     r.speed.push_back(in.real("speed"));
