@@ -98,7 +98,9 @@ def operability(case: Case, scatter: Optional[os.PathLike] = None) -> Dict[str, 
 
 def export(case: Case, path: os.PathLike, format: str = "netcdf", wamit_length: float = 1.0) -> List[str]:
     """Writes the case's results as the CLI's ``export`` does (netcdf, wamit or csv); returns the files."""
-    return _seastrip.export(*_case(case)._args(), format, os.fspath(path), float(wamit_length))
+    written, warnings = _seastrip.export(*_case(case)._args(), format, os.fspath(path), float(wamit_length))
+    _warn(warnings)
+    return written
 
 
 def report(case: Case, path: os.PathLike) -> str:

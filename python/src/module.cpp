@@ -280,6 +280,7 @@ PYBIND11_MODULE(_seastrip, m) {
                      const std::string& format, const std::string& path, double wamit_length) {
     const CaseData c = case_data(text, source, overrides);
     std::vector<std::filesystem::path> written;
+    std::vector<std::string> warnings;
     {
       py::gil_scoped_release release;
       workflow::PreparedCase pc = workflow::prepare_case(parse(c));
@@ -295,16 +296,19 @@ PYBIND11_MODULE(_seastrip, m) {
       }
       const workflow::CaseRun r = workflow::run_prepared_case(std::move(pc));
       const io::HydroDatabase db = workflow::hydro_database(r, format == "netcdf");
-      if (format == "wamit")
+      warnings = r.warnings();
+      if (format == "wamit") {
+        for (const auto& w : io::wamit_warnings(db)) warnings.push_back(w);
         written = io::write_wamit(path, db, wamit_length);
-      else if (format == "netcdf")
+      } else if (format == "netcdf") {
         written = io::write_netcdf(path, db);
-      else
+      } else {
         written = io::write_csv(path, db);
+      }
     }
     std::vector<std::string> out;
     for (const auto& p : written) out.push_back(p.string());
-    return out;
+    return py::make_tuple(out, warnings);
   });
 
   m.def("report",
