@@ -56,7 +56,14 @@ YAML::Node to_yaml(const py::handle& value, const std::string& key) {
   if (value.is_none()) return YAML::Node(YAML::NodeType::Null);
   if (py::isinstance<py::bool_>(value)) return YAML::Node(value.cast<bool>());
   if (py::isinstance<py::str>(value)) return YAML::Node(value.cast<std::string>());
-  if (py::isinstance<py::int_>(value)) return YAML::Node(value.cast<long long>());
+  if (py::isinstance<py::int_>(value)) {
+    try {
+      return YAML::Node(value.cast<long long>());
+    } catch (const py::cast_error&) {
+      throw InputError("overrides", "",
+                       fmt::format("{}: the integer {} is out of range", key, py::str(value).cast<std::string>()));
+    }
+  }
   if (py::isinstance<py::dict>(value)) {
     YAML::Node map(YAML::NodeType::Map);
     for (const auto& kv : value.cast<py::dict>()) {
