@@ -214,4 +214,35 @@ TEST(CloseFit, FastWaveTermEqualsDirectEvaluation) {
   }
 }
 
+TEST(CloseFit, ShortWavesOnALongPanelStayFinite) {
+  // A deep narrow box (B 1 m, T 100 m) at omega = 40 rad/s (K = 163 /m): its side
+  // panels are several metres long, so K times a panel's depth span passes 709,
+  // where the incident wave's panel integral e^{k z_a} (e^{k dz} - 1) / (k dz)
+  // used to be 0 * inf = NaN. The Froude-Krylov sway force of a box is exact
+  // on straight panels: |F2| = 2 rho g |sin(k B / 2)| (1 - e^{-kT}) / k, in deep
+  // water and (for kh this large) in finite depth too.
+  const double B = 1.0, T = 100.0, omega = 40.0;
+  const Section box = rectangle(B, T);
+  const double k = omega * omega / env.g;
+  const double fk_sway = 2.0 * env.rho * env.g * std::abs(std::sin(0.5 * k * B)) * (1.0 - std::exp(-k * T)) / k;
+  const auto deep = close_fit(32).solve(box, omega, env);
+  const SectionWaveForce f = deep->wave_force(0.5 * pi);
+  for (std::size_t j = 0; j < 3; ++j) {
+    EXPECT_TRUE(std::isfinite(f.froude_krylov[j].real()) && std::isfinite(f.froude_krylov[j].imag())) << j;
+    EXPECT_TRUE(std::isfinite(f.diffraction[j].real()) && std::isfinite(f.diffraction[j].imag())) << j;
+  }
+  EXPECT_NEAR(std::abs(f.froude_krylov[0]), fk_sway, 1e-10 * fk_sway);
+  // Finite depth, at forward speed: a slow encounter frequency (the solve) and a
+  // short incident wave, where e^{-2kh} underflows and e^{-kz} overflows.
+  Environment shallow = env;
+  shallow.depth = 150.0;
+  const auto slow = close_fit(32).solve(box, 1.0, shallow);
+  const SectionWaveForce g = slow->wave_force_at_speed(0.5 * pi, omega);
+  for (std::size_t j = 0; j < 3; ++j) {
+    EXPECT_TRUE(std::isfinite(g.froude_krylov[j].real()) && std::isfinite(g.froude_krylov[j].imag())) << j;
+    EXPECT_TRUE(std::isfinite(g.diffraction[j].real()) && std::isfinite(g.diffraction[j].imag())) << j;
+  }
+  EXPECT_NEAR(std::abs(g.froude_krylov[0]), fk_sway, 1e-10 * fk_sway);
+}
+
 }  // namespace

@@ -29,10 +29,15 @@ Point2 mirror(const Point2& p) { return {-p.x(), p.y()}; }
 // int_0^L e^{alpha(s)} ds for alpha linear from alpha_a to alpha_b: L e^{alpha_a}
 // (e^d - 1)/d, d = alpha_b - alpha_a, with the series where d is small (the exact
 // integral of the incident-wave and far-field exponentials over a straight panel).
+// Where Re d > 0 it is taken as L e^{alpha_b} (1 - e^{-d})/d, the same value with
+// the end of larger real part outside: both factors then stay bounded, where
+// e^{alpha_a} e^d would be 0 * inf = NaN once a panel spans more than 709 / k in
+// depth (short waves on a deep panel).
 cd segment_exponential_integral(cd alpha_a, cd alpha_b, double L) {
   const cd d = alpha_b - alpha_a;
-  const cd rel = std::abs(d) < 1e-4 ? 1.0 + d * (0.5 + d / 6.0) : (std::exp(d) - 1.0) / d;
-  return L * std::exp(alpha_a) * rel;
+  if (std::abs(d) < 1e-4) return L * std::exp(alpha_a) * (1.0 + d * (0.5 + d / 6.0));
+  if (d.real() > 0.0) return L * std::exp(alpha_b) * ((1.0 - std::exp(-d)) / d);
+  return L * std::exp(alpha_a) * ((std::exp(d) - 1.0) / d);
 }
 
 // Panel ends on the port half: N panels distributed over the polyline by arc
@@ -536,16 +541,18 @@ DepthFactors depth_factors(const CloseFitSection& sec, const std::vector<Point2>
     f.panel[static_cast<std::size_t>(c)].resize(R, P);
   }
   const std::size_t n_ends = ends.size();
-  std::vector<cd> up(n_ends), down(n_ends);  // e^{k (zeta + i eta)}, e^{k (-zeta + i eta)}
+  // e^{k (zeta + i eta)} and e^{-2kh} e^{k (-zeta + i eta)}: the bottom factor
+  // e^{-2kh} inside the one exponent e^{-k (2h + zeta)} <= e^{-kh}, since apart
+  // e^{-k zeta} overflows (and e^{-2kh} underflows, 0 * inf) once k |zeta| > 709.
+  std::vector<cd> up(n_ends), down(n_ends);
   for (std::size_t m = 0; m < ks.size(); ++m) {
     const double k = ks[m];
-    const double e2 = std::exp(-2.0 * k * h);
     const Index base = per * static_cast<Index>(m);
     for (std::size_t e = 0; e < n_ends; ++e) {
-      const double ez = std::exp(k * ends[e].y());
+      const double ez = std::exp(k * ends[e].y()), ed = std::exp(-k * (2.0 * h + ends[e].y()));
       const double ce = std::cos(k * ends[e].x()), se = std::sin(k * ends[e].x());
       up[e] = {ez * ce, ez * se};
-      down[e] = {ce / ez, se / ez};
+      down[e] = {ed * ce, ed * se};
     }
     for (Index j = 0; j < P; ++j) {
       const auto& pe = panel_end[static_cast<std::size_t>(j)];
@@ -554,7 +561,7 @@ DepthFactors depth_factors(const CloseFitSection& sec, const std::vector<Point2>
       const double L = length[static_cast<std::size_t>(j)];
       const cd IE = panel_exponential(up[a], up[b], k * L * cd(t.y(), t.x()), L);
       const cd ID = panel_exponential(down[a], down[b], k * L * cd(-t.y(), t.x()), L);
-      const cd IC = 0.5 * (IE + e2 * ID);
+      const cd IC = 0.5 * (IE + ID);
       if (mirrored) {
         f.panel[0](base, j) = IE.real();
         f.panel[0](base + 1, j) = IC.real();
@@ -570,7 +577,7 @@ DepthFactors depth_factors(const CloseFitSection& sec, const std::vector<Point2>
     for (Index r = 0; r < P; ++r) {
       const Point2& p = mid[static_cast<std::size_t>(r)];
       const double E = std::exp(k * p.y());
-      const double Ed = e2 / E;
+      const double Ed = std::exp(-k * (2.0 * h + p.y()));  // e^{-2kh} / E without overflow
       const double C = 0.5 * (E + Ed), S = 0.5 * (E - Ed);
       const double cy = std::cos(k * p.x()), sy = std::sin(k * p.x());
       const bool body = r < N;
@@ -1093,8 +1100,12 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve(std::shared_ptr<const CloseFit
     cd plus = segment_exponential_integral(k_far * cd(a.y(), a.x()), k_far * cd(b.y(), b.x()), Lj);
     cd minus = segment_exponential_integral(k_far * cd(a.y(), -a.x()), k_far * cd(b.y(), -b.x()), Lj);
     if (finite) {
-      plus += e2_far * segment_exponential_integral(k_far * cd(-a.y(), a.x()), k_far * cd(-b.y(), b.x()), Lj);
-      minus += e2_far * segment_exponential_integral(k_far * cd(-a.y(), -a.x()), k_far * cd(-b.y(), -b.x()), Lj);
+      // e^{-2 k0 h} e^{-k0 zeta} as one exponent (it cannot overflow; apart it can).
+      const double shift = -2.0 * k_far * env.depth;
+      plus += segment_exponential_integral(cd(shift - k_far * a.y(), k_far * a.x()),
+                                           cd(shift - k_far * b.y(), k_far * b.x()), Lj);
+      minus += segment_exponential_integral(cd(shift - k_far * a.y(), -k_far * a.x()),
+                                            cd(shift - k_far * b.y(), -k_far * b.x()), Lj);
     }
     if (mirrored) {
       // The mirror source (at -eta) has strength -sigma (sway, roll) resp. sigma
@@ -1177,8 +1188,11 @@ SectionWaveForce CloseFitSolution::wave_force_at_speed(double heading_rad, doubl
       const cd E = segment_exponential_integral(cd(k * a.y(), -ky * s * a.x()), cd(k * b.y(), -ky * s * b.x()), L);
       cd pressure = E, vertical = E;  // int cosh k(z+h)/cosh kh e^{-i k_y y}, the same with sinh
       if (finite) {
-        const cd Ed =
-            e2 * segment_exponential_integral(cd(-k * a.y(), -ky * s * a.x()), cd(-k * b.y(), -ky * s * b.x()), L);
+        // e^{-2kh} e^{-kz} as one exponent: apart, e^{-kz} overflows and e^{-2kh}
+        // underflows (0 * inf) for short incident waves (omega_0 >> omega_e at speed).
+        const double shift = -2.0 * k * depth_;
+        const cd Ed = segment_exponential_integral(cd(shift - k * a.y(), -ky * s * a.x()),
+                                                   cd(shift - k * b.y(), -ky * s * b.x()), L);
         pressure = (E + Ed) * normalise;
         vertical = (E - Ed) * normalise;
       }
