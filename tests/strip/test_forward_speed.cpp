@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 #include <numbers>
 
 #include "seastrip/geometry/hydrostatics.hpp"
@@ -122,6 +124,67 @@ TEST_P(ForwardSpeed, EncounterGridInterpolation) {
     }
   EXPECT_LT(worst_force, 2e-4);
   EXPECT_LT(worst_radiation, 2e-4);
+}
+
+TEST_P(ForwardSpeed, PlannedFrequenciesGiveTheSameResults) {
+  // plan_frequencies solves what a run will ask for in one batch on all cores.
+  // Zero speed: the same numbers as solving on demand. Forward speed, few
+  // encounter frequencies (one heading): exact solves, fewer than the grid
+  // stencils' nodes, equal to a run with every omega_e solved exactly; many
+  // (13 headings, 150-180 deg): the grid, equal to the unplanned grid.
+  const Wigley w;
+  const auto model = make_section_model(GetParam());
+  auto make = [&](StripTheoryOptions o = {}) {
+    return std::make_unique<StripTheory>(w.strips, *model, w.env, w.hydro.centre_of_gravity,
+                                         w.hydro.displacement_mass, o);
+  };
+  const double U = 1.628;
+  const std::vector<double> omegas{2.0, 4.0, 6.0, 8.0, 10.0};
+  auto encounter = [&](double omega, double beta) { return omega - omega * omega / w.env.g * U * std::cos(beta); };
+  auto same = [](const RadiationMatrices& a, const RadiationMatrices& b, const WaveExcitation& fa,
+                 const WaveExcitation& fb) {
+    return a.added_mass == b.added_mass && a.damping == b.damping && fa.total() == fb.total();
+  };
+  {
+    const auto planned = make(), on_demand = make();
+    planned->plan_frequencies(omegas, 0.0);
+    EXPECT_EQ(planned->solved_frequency_count(), omegas.size());
+    for (double omega : omegas)
+      EXPECT_TRUE(same(planned->radiation(omega, 0.0), on_demand->radiation(omega, 0.0),
+                       planned->excitation(omega, pi, 0.0), on_demand->excitation(omega, pi, 0.0)));
+  }
+  {
+    const auto planned = make(), exact = make(exact_encounter());
+    std::vector<double> asked;
+    for (double omega : omegas) asked.push_back(encounter(omega, pi));
+    planned->plan_frequencies(asked, U);
+    EXPECT_TRUE(planned->solves_exactly_at(U));
+    EXPECT_EQ(planned->solved_frequency_count(), omegas.size());
+    for (double omega : omegas) {
+      const double we = encounter(omega, pi);
+      EXPECT_TRUE(same(planned->radiation(we, U), exact->radiation(we, U), planned->excitation(omega, pi, U),
+                       exact->excitation(omega, pi, U)))
+          << omega;
+    }
+    EXPECT_EQ(planned->solved_frequency_count(), omegas.size());  // nothing solved on demand
+  }
+  {
+    const auto planned = make(), grid = make();
+    std::vector<double> asked;
+    for (double omega = 2.0; omega <= 12.0; omega += 0.1)
+      for (int b = 0; b <= 12; ++b) asked.push_back(encounter(omega, pi - b * pi / 72.0));
+    planned->plan_frequencies(asked, U);
+    EXPECT_FALSE(planned->solves_exactly_at(U));
+    const std::size_t solved = planned->solved_frequency_count();
+    EXPECT_LT(solved, asked.size() / 2);
+    for (double omega : {3.3, 7.7})
+      for (double beta : {pi, 5.0 * pi / 6.0}) {
+        const double we = encounter(omega, beta);
+        EXPECT_TRUE(same(planned->radiation(we, U), grid->radiation(we, U), planned->excitation(omega, beta, U),
+                         grid->excitation(omega, beta, U)));
+      }
+    EXPECT_EQ(planned->solved_frequency_count(), solved);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, ForwardSpeed, ::testing::Values("halfcircle", "lewis", "closefit"));

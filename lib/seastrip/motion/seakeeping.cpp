@@ -91,6 +91,7 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
     if (progress) progress(++work_done, total_work);
   };
   std::vector<RadiationMatrices> grid(nw);
+  strips.plan_frequencies(in.omega, 0.0);  // all the zero-speed sections at once, on all cores
   for (std::size_t w = 0; w < nw; ++w) {
     grid[w] = strips.radiation(in.omega[w], 0.0);
     advance();
@@ -137,6 +138,15 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
   bool slow_encounter = false;
   for (std::size_t s = 0; s < ns; ++s) {
     const double U = in.speeds[s];
+    if (U != 0.0) {
+      // Every frequency of oscillation this speed will ask for, planned and
+      // solved at once (StripTheory::plan_frequencies).
+      std::vector<double> asked(in.omega.begin(), in.omega.end());
+      for (std::size_t w = 0; w < nw; ++w)
+        for (std::size_t b = 0; b < nb; ++b)
+          asked.push_back(in.omega[w] - wavenumber(in.omega[w], in.environment) * U * std::cos(in.headings[b]));
+      strips.plan_frequencies(asked, U);
+    }
     for (std::size_t w = 0; w < nw; ++w) out.radiation[s][w] = U == 0.0 ? grid[w] : strips.radiation(in.omega[w], U);
     for (std::size_t w = 0; w < nw; ++w) {
       for (std::size_t b = 0; b < nb; ++b) {

@@ -276,52 +276,114 @@ double StripTheory::solve_frequency(double encounter_frequency) const {
 }
 
 const StripTheory::SectionSet& StripTheory::sections_at(double frequency) const {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = cache_.find(frequency);
+    if (it != cache_.end()) return *it->second;
+  }
+  solve_frequencies({frequency});
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = cache_.find(frequency);
-  if (it != cache_.end()) return *it->second;
-  auto set = std::make_unique<SectionSet>();
+  return *cache_.at(frequency);
+}
+
+void StripTheory::solve_frequencies(const std::vector<double>& frequencies) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // The frequencies not yet solved, each once, in the order given.
+  std::vector<double> todo;
+  std::set<double> queued;
+  for (double f : frequencies)
+    if (!cache_.contains(f) && queued.insert(f).second) todo.push_back(f);
+  if (todo.empty()) return;
+  std::vector<std::size_t> distinct;  // strips solved (not empty, first of their shape)
+  for (std::size_t i = 0; i < strips_.size(); ++i)
+    if (prepared_[i]) distinct.push_back(i);
   const std::size_t n = strips_.size();
-  set->solutions.resize(n);
-  // The strips are independent 2D problems: solve them on all cores. (The
-  // section models keep no mutable state, so solve() is safe to call
-  // concurrently.)
+  std::vector<std::unique_ptr<SectionSet>> sets(todo.size());
+  for (auto& set : sets) {
+    set = std::make_unique<SectionSet>();
+    set->solutions.resize(n);
+  }
+  // The strip-frequency pairs are independent 2D problems: one pool of work for
+  // all cores, the threads made once per call (not per frequency). The section
+  // models keep no mutable state (close-fit's per-depth terms are made under a
+  // lock), so solve() is safe to call concurrently.
+  const std::size_t tasks = todo.size() * distinct.size();
   const unsigned workers = static_cast<unsigned>(
-      std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), n)));
+      std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), tasks)));
   std::atomic<std::size_t> next{0};
   std::vector<std::exception_ptr> errors(workers);
   auto work = [&](unsigned id) {
     try {
-      for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      for (std::size_t t; (t = next.fetch_add(1)) < tasks;) {
+        const std::size_t f = t / distinct.size(), i = distinct[t % distinct.size()];
         const Strip& s = strips_[i];
-        if (!prepared_[i]) continue;  // empty, or a repeat of an earlier strip's section
         try {
-          set->solutions[i] = prepared_[i]->solve(frequency, env_);
+          sets[f]->solutions[i] = prepared_[i]->solve(todo[f], env_);
         } catch (const Error& e) {
           throw Error(fmt::format("strip {} at x = {:.4g} m ({} method): {}", i + 1, s.x, model_.name(), e.what()));
         }
       }
     } catch (...) {
       errors[id] = std::current_exception();
-      next.store(n);  // stop the others early
+      next.store(tasks);  // stop the others early
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
+  {
+    std::vector<std::jthread> pool;
+    for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
+    work(0);
+  }
+  // The first error in the order of the work, as a sequential run would meet it.
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
-  for (std::size_t i = 0; i < n; ++i)
-    if (same_section_as_[i] != i) set->solutions[i] = set->solutions[same_section_as_[i]];
   std::set<std::string> seen(warnings_.begin(), warnings_.end());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!set->solutions[i]) continue;
-    for (const std::string& w : set->solutions[i]->warnings()) {
-      std::string line = fmt::format("strip {} at x = {:.4g} m: {}", i + 1, strips_[i].x, w);
-      if (seen.insert(line).second) warnings_.push_back(std::move(line));
+  for (std::size_t f = 0; f < todo.size(); ++f) {
+    SectionSet& set = *sets[f];
+    for (std::size_t i = 0; i < n; ++i)
+      if (same_section_as_[i] != i) set.solutions[i] = set.solutions[same_section_as_[i]];
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!set.solutions[i]) continue;
+      for (const std::string& w : set.solutions[i]->warnings()) {
+        std::string line = fmt::format("strip {} at x = {:.4g} m: {}", i + 1, strips_[i].x, w);
+        if (seen.insert(line).second) warnings_.push_back(std::move(line));
+      }
     }
+    cache_.emplace(todo[f], std::move(sets[f]));
   }
-  return *cache_.emplace(frequency, std::move(set)).first->second;
+}
+
+void StripTheory::plan_frequencies(const std::vector<double>& frequencies, double speed) const {
+  std::vector<double> exact, grid;
+  if (speed == 0.0) {
+    for (double w : frequencies) exact.push_back(std::abs(w));
+    solve_frequencies(exact);
+    return;
+  }
+  std::set<double> exact_set, grid_set;
+  for (double we : frequencies) {
+    const double w = solve_frequency(we);
+    if (exact_set.insert(w).second) exact.push_back(w);
+    const Stencil st = encounter_stencil(w);
+    for (int a = 0; a < st.count; ++a)
+      if (grid_set.insert(st.node[static_cast<std::size_t>(a)]).second) grid.push_back(st.node[static_cast<std::size_t>(a)]);
+  }
+  // New solves either way (frequencies already cached cost nothing).
+  auto fresh = [&](const std::vector<double>& ws) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return static_cast<std::size_t>(std::count_if(ws.begin(), ws.end(), [&](double w) { return !cache_.contains(w); }));
+  };
+  const bool solve_exactly = fresh(exact) <= fresh(grid);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (solve_exactly) exact_speeds_.insert(speed);
+    else exact_speeds_.erase(speed);
+  }
+  solve_frequencies(solve_exactly ? exact : grid);
+}
+
+bool StripTheory::solves_exactly_at(double speed) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return exact_speeds_.contains(speed);
 }
 
 std::vector<std::string> StripTheory::warnings() const {
@@ -368,11 +430,16 @@ StripTheory::Stencil StripTheory::encounter_stencil(double w) const {
   return st;
 }
 
+StripTheory::Stencil StripTheory::encounter_stencil(double w, double speed) const {
+  if (solves_exactly_at(speed)) return Stencil{1, {w, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}};
+  return encounter_stencil(w);
+}
+
 RadiationMatrices StripTheory::radiation(double encounter_frequency, double speed) const {
   const double w = speed == 0.0 ? encounter_frequency : solve_frequency(encounter_frequency);
   if (!(w > 0.0)) throw Error(fmt::format("frequency of oscillation must be positive, got {}", encounter_frequency));
   if (speed == 0.0) return radiation_solved_at(w, speed);
-  const Stencil st = encounter_stencil(w);
+  const Stencil st = encounter_stencil(w, speed);
   RadiationMatrices out;
   for (int a = 0; a < st.count; ++a) {
     const RadiationMatrices r = radiation_solved_at(st.node[a], speed);
@@ -387,7 +454,7 @@ RadiationMatrices StripTheory::radiation(double encounter_frequency, double spee
 StripTheory::SectionSolutionsAt StripTheory::section_solutions(double encounter_frequency, double speed) const {
   const double w = speed == 0.0 ? std::abs(encounter_frequency) : solve_frequency(encounter_frequency);
   if (!(w > 0.0)) throw Error(fmt::format("frequency of oscillation must be positive, got {}", encounter_frequency));
-  const Stencil st = speed == 0.0 ? Stencil{1, {w, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}} : encounter_stencil(w);
+  const Stencil st = speed == 0.0 ? Stencil{1, {w, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}} : encounter_stencil(w, speed);
   SectionSolutionsAt out;
   out.count = st.count;
   for (int a = 0; a < st.count; ++a) {
@@ -442,7 +509,7 @@ WaveExcitation StripTheory::excitation(double wave_frequency, double heading_rad
   if (speed == 0.0) {
     out = excitation_solved_at(wave_frequency, heading_rad, speed, wave_frequency);
   } else {
-    const Stencil st = encounter_stencil(solve_frequency(we));
+    const Stencil st = encounter_stencil(solve_frequency(we), speed);
     for (int a = 0; a < st.count; ++a) {
       const WaveExcitation f = excitation_solved_at(wave_frequency, heading_rad, speed, st.node[a]);
       out.froude_krylov += st.weight[a] * f.froude_krylov;

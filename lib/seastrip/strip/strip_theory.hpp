@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <vector>
 
 #include "seastrip/core/environment.hpp"
@@ -117,6 +118,21 @@ class StripTheory {
   // The |omega_e| the sections are solved at for a given encounter frequency.
   double solve_frequency(double encounter_frequency) const;
 
+  // Solves, on all cores at once, the sections that radiation(), excitation()
+  // and section_solutions() will need for these frequencies of oscillation at
+  // speed U (a run knows them all before it asks): the strip-frequency pairs
+  // are one pool of work, instead of one frequency at a time with the cores
+  // idle between. Results are the same as solving them on demand. At forward
+  // speed it also decides how that speed's encounter frequencies are served:
+  // on the encounter-frequency grid (StripTheoryOptions) as usual, or, where
+  // solving each asked frequency exactly needs fewer solves than the grid
+  // stencils would (few headings: each omega_e then has its own four grid
+  // nodes), exactly, which is also free of the grid's interpolation error.
+  // Speeds not planned are served on the grid.
+  void plan_frequencies(const std::vector<double>& frequencies, double speed) const;
+  // Whether plan_frequencies chose exact solves for this speed.
+  bool solves_exactly_at(double speed) const;
+
   // The per-strip section solutions behind radiation(encounter_frequency,
   // speed) and excitation(): at zero speed those of the frequency itself (one
   // set, weight 1); at forward speed those of the encounter-frequency grid
@@ -160,6 +176,11 @@ class StripTheory {
     std::array<double, 4> node{}, weight{1.0, 0.0, 0.0, 0.0};
   };
   Stencil encounter_stencil(double w) const;
+  // encounter_stencil, or the frequency itself at a speed planned exact.
+  Stencil encounter_stencil(double w, double speed) const;
+  // Solves the frequencies not yet cached, strip-frequency pairs on all cores;
+  // warnings recorded in the order of `frequencies`.
+  void solve_frequencies(const std::vector<double>& frequencies) const;
 
   std::vector<Strip> strips_;
   const SectionModel& model_;
@@ -177,6 +198,7 @@ class StripTheory {
   std::vector<std::size_t> same_section_as_;
   mutable std::mutex mutex_;
   mutable std::map<double, std::unique_ptr<SectionSet>> cache_;
+  mutable std::set<double> exact_speeds_;  // speeds plan_frequencies chose exact solves for
   mutable std::vector<std::string> warnings_;
 };
 
