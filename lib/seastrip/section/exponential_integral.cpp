@@ -142,6 +142,44 @@ void e1_series_sums(const cd* z, cd* sum, std::size_t count) {
   for (std::size_t l = 0; l < count; ++l) sum[l] = b1[l] * z[l] + s[l] * b2[l];
 }
 
+// e1_series_sum for up to `long_lanes` points side by side, each lane exactly the
+// point function's arithmetic and stopping test (so the sums are bit for bit
+// those of e1_series_sum): for the series points beyond goertzel_radius, where a
+// point needs 60 to 150 terms of a serial recurrence whose latency, not its
+// operation count, sets the time; independent lanes overlap it.
+constexpr std::size_t long_lanes = 4;
+void e1_series_sums_long(const cd* z, cd* sum, std::size_t count) {
+  double xr[long_lanes], xi[long_lanes], tr[long_lanes], ti[long_lanes], sr[long_lanes], si[long_lanes];
+  bool live[long_lanes];
+  constexpr double tol2 = 0.0625 * eps * eps;
+  for (std::size_t l = 0; l < long_lanes; ++l) {
+    const cd zl = l < count ? z[l] : cd(0.0, 0.0);
+    xr[l] = -zl.real(), xi[l] = -zl.imag();
+    tr[l] = 1.0, ti[l] = 0.0, sr[l] = 0.0, si[l] = 0.0;
+    live[l] = l < count;
+  }
+  std::size_t running = count;
+  for (std::size_t n = 1; n + 1 <= max_series_terms && running > 0; n += 2) {
+    const double a = inverse_integers[n], b = inverse_integers[n + 1];
+    for (std::size_t l = 0; l < long_lanes; ++l) {
+      if (!live[l]) continue;
+      double ur = (tr[l] * xr[l] - ti[l] * xi[l]) * a, ui = (tr[l] * xi[l] + ti[l] * xr[l]) * a;
+      sr[l] += ur * a;
+      si[l] += ui * a;
+      tr[l] = (ur * xr[l] - ui * xi[l]) * b;
+      ti[l] = (ur * xi[l] + ui * xr[l]) * b;
+      const double cr = tr[l] * b, ci = ti[l] * b;
+      sr[l] += cr;
+      si[l] += ci;
+      if (cr * cr + ci * ci <= tol2 * (sr[l] * sr[l] + si[l] * si[l])) {
+        live[l] = false;
+        --running;
+      }
+    }
+  }
+  for (std::size_t l = 0; l < count; ++l) sum[l] = {sr[l], si[l]};
+}
+
 cd e1_series(cd z) { return -euler_gamma - fast_log(z) - e1_series_sum(z); }
 
 // Continued fraction (A&S 5.1.22, even contraction) for e^z E1(z):
@@ -268,9 +306,19 @@ void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<c
                                               std::span<const cd> log_minus_z, std::span<cd> h) {
   // Series points with |z| <= goertzel_radius are gathered in groups of `lanes`;
   // the others (longer series, continued fraction, asymptotic, z = 0) go one by one.
-  std::size_t index[lanes];
-  cd group[lanes], sum[lanes];
-  std::size_t filled = 0;
+  std::size_t index[lanes], long_index[long_lanes];
+  cd group[lanes], sum[lanes], long_group[long_lanes], long_sum[long_lanes];
+  std::size_t filled = 0, long_filled = 0;
+  // The longer series (goertzel_radius < |z| <= asymptotic_radius) in groups of
+  // long_lanes, each value as the point function gives it.
+  auto flush_long = [&] {
+    e1_series_sums_long(long_group, long_sum, long_filled);
+    for (std::size_t l = 0; l < long_filled; ++l) {
+      const std::size_t i = long_index[l];
+      h[i] = -exp_z[i] * (euler_gamma + log_minus_z[i] + long_sum[l]);
+    }
+    long_filled = 0;
+  };
   auto flush = [&] {
     e1_series_sums(group, sum, filled);
     for (std::size_t l = 0; l < filled; ++l) {
@@ -285,11 +333,16 @@ void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<c
       index[filled] = i;
       group[filled] = z[i];
       if (++filled == lanes) flush();
+    } else if (use_series(z[i]) && std::norm(z[i]) <= asymptotic_radius * asymptotic_radius) {
+      long_index[long_filled] = i;
+      long_group[long_filled] = z[i];
+      if (++long_filled == long_lanes) flush_long();
     } else {
       h[i] = continued_scaled_exponential_integral_e1(z[i], exp_z[i], log_minus_z[i]);
     }
   }
   if (filled > 0) flush();
+  if (long_filled > 0) flush_long();
 }
 
 }  // namespace seastrip
