@@ -173,12 +173,15 @@ void add_section_command(CLI::App& app) {
     std::vector<SectionCoefficients> c;
     std::vector<SectionWaveForce> f;
     std::vector<std::string> warnings;
+    // Panelled once (close-fit's panels and Rankine part), not per frequency.
+    const bool lewis_form = form && opt->method == "lewis";
+    const auto prepared = lewis_form ? nullptr : model->prepare_section(section);
     for (double w : omega) {
       std::unique_ptr<SectionSolution> s;
-      if (form && opt->method == "lewis")
+      if (lewis_form)
         s = lewis.solve(*form, w, env);
       else
-        s = model->solve(section, w, env);
+        s = prepared->solve(w, env);
       c.push_back(s->coefficients());
       f.push_back(s->wave_force(heading));
       for (auto& msg : s->warnings())
