@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SEASTRIP_BUILD_TESTS "Build the tests" ON)
 option(SEASTRIP_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(SEASTRIP_WERROR "Treat warnings as errors" OFF)
+option(SEASTRIP_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; the fuzz preset)" OFF)
 
 # Every dependency is a Debian package (scripts/setup.sh); nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -35,6 +36,7 @@ target_compile_options(seastrip_warnings INTERFACE
 
 add_subdirectory(lib)
 add_subdirectory(apps)
+add_subdirectory(fuzz)
 
 if(SEASTRIP_BUILD_TESTS)
   enable_testing()

@@ -16,6 +16,7 @@ packages=(
   nlohmann-json3-dev     # JSON output
   libnetcdf-dev          # NetCDF export (Capytaine-compatible datasets)
   chromium               # headless browser: the HTML report's rendering test
+  clang-14 libclang-rt-14-dev   # the libFuzzer harnesses (fuzz/, scripts/fuzz.sh); not needed to build or test
 )
 
 missing=()

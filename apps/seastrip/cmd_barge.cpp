@@ -210,6 +210,7 @@ void take_case(BargeCommandOptions& o) {
 
 void run(const BargeCommandOptions& given) {
   BargeCommandOptions o = given;
+  check_outputs(o.output, {o.plot});
   if (!o.case_path.empty()) take_case(o);
   if (o.compare) {
     if (!o.sweep.empty()) throw InputError("command line", "--compare", "cannot be combined with --sweep");

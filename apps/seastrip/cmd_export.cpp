@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "seastrip/core/input_ranges.hpp"
 #include "seastrip/io/database.hpp"
 #include "seastrip/io/staged_files.hpp"
 #include "seastrip/workflow/run.hpp"
@@ -53,6 +54,8 @@ void add_export_command(CLI::App& app) {
       ->transform(CLI::CheckedTransformer(parts, CLI::ignore_case))
       ->default_str("wetted");
   cmd->callback([opt] {
+    // ULEN divides every nondimensional value WAMIT reads; a length of a ship or a model.
+    in_range(opt->wamit_length, "--wamit-length", 1e-3, input_ranges::max_length, "m");
     workflow::PreparedCase pc = workflow::prepare_case(workflow::read_case_file(opt->case_path));
     warn(pc.warnings);
     auto report = [](const std::vector<std::filesystem::path>& paths) {

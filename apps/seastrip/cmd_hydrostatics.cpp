@@ -21,6 +21,7 @@ void add_hydrostatics_command(CLI::App& app) {
   cmd->add_option("case", opt->case_path, "Case file (YAML)")->required();
   add_output_options(*cmd, opt->output);
   cmd->callback([opt] {
+    check_outputs(opt->output);
     const workflow::PreparedCase pc = workflow::prepare_case(workflow::read_case_file(opt->case_path));
     warn(pc.warnings);
     emit(opt->output, opt->output.format == Format::json ? to_text(presentation::hydrostatics_json(pc)) : presentation::hydrostatics_text(pc));
@@ -39,6 +40,7 @@ void add_sections_command(CLI::App& app) {
   cmd->add_option("--plot", opt->plot, "Draw the body plan into this SVG file");
   add_output_options(*cmd, opt->output, true);
   cmd->callback([opt] {
+    check_outputs(opt->output, {opt->plot});
     const workflow::PreparedCase pc = workflow::prepare_case(workflow::read_case_file(opt->case_path));
     warn(pc.warnings);
     if (!opt->plot.empty()) {

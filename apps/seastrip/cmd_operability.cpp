@@ -34,6 +34,7 @@ void add_operability_command(CLI::App& app) {
 
   cmd->callback([opt] {
     // Everything that can be wrong with the input is checked before the run.
+    check_outputs(opt->output, {opt->plot});
     workflow::OperabilityJob job = workflow::operability_job(workflow::read_case_file(opt->case_path), opt->scatter);
     const CaseRun run = run_case(opt->case_path);
     const workflow::CaseOperabilityResult result = workflow::evaluate_operability(run, std::move(job));

@@ -22,6 +22,7 @@ void add_rao_command(CLI::App& app) {
     cmd->add_option("--plot", opt->plot, "Draw RAO amplitude and phase per motion and heading into this SVG");
     add_output_options(*cmd, opt->output, true);
     cmd->callback([opt] {
+      check_outputs(opt->output, {opt->plot});
       const CaseRun r = run_case(opt->case_path);
       warn(r.prepared.warnings);
       warn(r.result.warnings);
@@ -42,6 +43,7 @@ void add_rao_command(CLI::App& app) {
     cmd->add_option("case", opt->case_path, "Case file (YAML)")->required();
     add_output_options(*cmd, opt->output);
     cmd->callback([opt] {
+      check_outputs(opt->output);
       const CaseRun r = run_case(opt->case_path);
       warn(r.prepared.warnings);
       warn(r.result.warnings);

@@ -28,9 +28,7 @@ void add_report_command(CLI::App& app) {
     if ((opt->sea.hs > 0.0) != (opt->sea.tp > 0.0))
       throw InputError("command line", opt->sea.hs > 0.0 ? "--tp" : "--hs", "the response spectra need both --hs and --tp");
     // A path that cannot be written fails before the run, not after it.
-    const std::filesystem::path parent = std::filesystem::absolute(opt->output).parent_path();
-    if (!std::filesystem::is_directory(parent))
-      throw InputError(opt->output, "", fmt::format("directory {} does not exist", parent.string()));
+    io::check_output_path(opt->output);
     const CaseRun run = run_case(opt->case_path);
     const workflow::ReportExtras extras = workflow::report_extras(run);
     std::optional<WaveSpectrum> sea;

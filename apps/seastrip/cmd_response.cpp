@@ -28,6 +28,7 @@ void add_response_command(CLI::App& app) {
   add_output_options(*cmd, opt->output);
 
   cmd->callback([opt] {
+    check_outputs(opt->output);
     const CaseRun run = run_case(opt->case_path);
     SeaState sea;
     sea.spectrum = make_spectrum(opt->sea);

@@ -8,8 +8,9 @@
 
 #include "commands.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/input_ranges.hpp"
+#include "seastrip/io/contour_file.hpp"
 #include "seastrip/io/staged_files.hpp"
-#include "seastrip/io/text_input.hpp"
 #include "seastrip/presentation/svg.hpp"
 #include "seastrip/presentation/text_table.hpp"
 #include "seastrip/section/lewis.hpp"
@@ -19,40 +20,6 @@ namespace seastrip::cli {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-
-// A contour file: lines "y z" (comments after #), either the port half from the
-// keel on the centreplane (y = 0) up to the waterline (z = 0), or the whole
-// wetted contour from the starboard to the port waterline.
-Section read_contour(const std::string& path) {
-  const std::string text = io::read_text_file(path, "contour");
-  std::istringstream in(text);
-  std::vector<Point2> pts;
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
-    std::istringstream words(line);
-    double y = 0, z = 0;
-    if (!(words >> y)) continue;
-    std::string extra;
-    if (!(words >> z) || (words >> extra) || !std::isfinite(y) || !std::isfinite(z))
-      throw InputError(path, fmt::format("line {}", n), "expected two numbers 'y z' [m]");
-    if (z > 1e-9) throw InputError(path, fmt::format("line {}", n), fmt::format("z = {} is above the waterline (z <= 0)", z));
-    pts.emplace_back(y, z);
-  }
-  if (pts.size() < 2) throw InputError(path, "", "a contour needs at least two points");
-  try {
-    bool half = true;
-    for (const Point2& p : pts) half &= p.x() >= 0.0;
-    if (half) return section_from_port_half(pts);
-    WettedContour c;
-    c.points = pts;
-    return make_section({c});
-  } catch (const Error& e) {
-    throw InputError(path, "", e.what());
-  }
-}
 
 std::vector<Point2> semicircle_half(double r, int n) {
   std::vector<Point2> h;
@@ -86,6 +53,9 @@ std::vector<double> parse_list(const std::string& text, std::size_t count, const
     }
     if (used == 0 || used != item.size() || !std::isfinite(x) || !(x > 0.0))
       throw InputError("command line", option, fmt::format("expected positive numbers separated by commas, got '{}'", text));
+    if (count > 0 && x > input_ranges::max_length)
+      throw InputError("command line", option,
+                       fmt::format("{} m: expected at most {:g} m (a wrong unit?)", x, input_ranges::max_length));
     v.push_back(x);
   }
   if (count > 0 && v.size() != count)
@@ -124,6 +94,10 @@ void add_section_command(CLI::App& app) {
   add_output_options(*cmd, opt->output, true);
 
   cmd->callback([opt] {
+    check_outputs(opt->output, {opt->plot});
+    using namespace input_ranges;
+    in_range(opt->heading_deg, "--heading", -max_abs_heading_deg, max_abs_heading_deg, "deg");
+    if (!std::isinf(opt->depth)) in_range(opt->depth, "--depth", 1e-3, max_length, "m");
     Environment env;
     env.depth = opt->depth;
     Section section;
@@ -149,7 +123,7 @@ void add_section_command(CLI::App& app) {
       shape = fmt::format("Lewis form B = {} m, T = {} m, sigma = {} (a1 = {:.5f}, a3 = {:.5f})", v[0], v[1],
                           form->area_coefficient, form->a1, form->a3);
     } else {
-      section = read_contour(opt->contour);
+      section = io::read_contour_file(opt->contour);
       shape = fmt::format("contour {} (B = {:.4g} m, T = {:.4g} m, sigma = {:.4f})", opt->contour,
                           section.waterline_breadth, section.draft, section.area_coefficient);
     }
@@ -167,6 +141,13 @@ void add_section_command(CLI::App& app) {
     } else {
       omega = parse_list(opt->omega, 0, "--omega");
     }
+    if (omega.size() > static_cast<std::size_t>(max_frequencies))
+      throw InputError("command line", "--omega", fmt::format("{} frequencies; at most {}", omega.size(), max_frequencies));
+    for (double w : omega)
+      if (!(w >= min_omega && w <= max_omega))
+        throw InputError("command line", opt->omega.empty() ? "shape" : "--omega",
+                         fmt::format("omega = {:g} rad/s is outside {:g} ... {:g} rad/s{}", w, min_omega, max_omega,
+                                     opt->omega.empty() ? " (the default grid for this breadth): give --omega" : ""));
     const auto model = make_section_model(opt->method);
     const LewisSectionModel lewis;  // for --lewis with --method lewis: the form itself, not a refit of its contour
     const double heading = opt->heading_deg * pi / 180.0;

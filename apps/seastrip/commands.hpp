@@ -40,6 +40,15 @@ struct SpectrumOptions {
 void add_spectrum_options(CLI::App& command, SpectrumOptions& options, bool required);
 WaveSpectrum make_spectrum(const SpectrumOptions& options);
 
+// Checks, before any computation, that every output target given (-o and the
+// plot paths; empty ones are skipped) can be written (io::check_output_path):
+// a bad path fails at once, not after the run.
+void check_outputs(const OutputOptions& output, std::initializer_list<std::string> more = {});
+
+// A command-line number within [lo, hi] (core/input_ranges.hpp), or an
+// InputError naming the option.
+double in_range(double value, const char* option, double lo, double hi, const char* unit);
+
 // Warnings from the library go to stderr, one line each, prefixed "warning: ".
 void warn(const std::vector<std::string>& warnings);
 

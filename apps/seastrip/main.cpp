@@ -4,8 +4,12 @@
 
 #include "commands.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/io/staged_signals.hpp"
 
 int main(int argc, char** argv) {
+  // Ctrl-C or a kill during a long run removes the hidden temporaries of the
+  // outputs being written (the targets themselves are only ever renamed into place).
+  seastrip::io::remove_temporaries_on_termination_signals();
   CLI::App app{"seastrip: strip-theory hydrodynamics and ship motions"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "seastrip 0.1.0");

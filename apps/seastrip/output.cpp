@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "seastrip/core/error.hpp"
 #include "seastrip/io/staged_files.hpp"
 #include "seastrip/presentation/json.hpp"
 #include "seastrip/section/section_model.hpp"
@@ -28,6 +29,18 @@ void emit(const OutputOptions& options, const std::string& content) {
   } else {
     io::write_file_atomically(options.path, content);
   }
+}
+
+void check_outputs(const OutputOptions& output, std::initializer_list<std::string> more) {
+  if (!output.path.empty()) io::check_output_path(output.path);
+  for (const std::string& p : more)
+    if (!p.empty()) io::check_output_path(p);
+}
+
+double in_range(double value, const char* option, double lo, double hi, const char* unit) {
+  if (!(value >= lo && value <= hi))
+    throw InputError("command line", option, fmt::format("expected {:g} ... {:g} {}, got {}", lo, hi, unit, value));
+  return value;
 }
 
 std::string to_text(const nlohmann::json& json) { return json.dump(2) + "\n"; }

@@ -70,5 +70,29 @@ TEST(EquationsOfMotion, UncoupledOscillatorAndNaturalMode) {
   EXPECT_NEAR(mode.damping_ratio, 0.6 / (2.0 * std::sqrt(24.0)), 1e-12);
 }
 
+TEST(EquationsOfMotion, NaturalModeWithoutAPositiveVirtualMassIsFiniteAndNotConverged) {
+  // A negative added mass larger than the mass at the frequencies near
+  // sqrt(C/M) (as a spiky hull can give): omega^2 (M + A) = C has no root there.
+  // The iteration must stop with a finite frequency, flagged unconverged,
+  // instead of taking the square root of a negative number (a NaN that then
+  // failed the next section solve).
+  Matrix6d m = Matrix6d::Zero(), c = Matrix6d::Zero();
+  m(2, 2) = 2.0;
+  c(2, 2) = 8.0;
+  auto radiation = [](double w) {
+    RadiationMatrices r;
+    r.solved_frequency = w;
+    r.added_mass(2, 2) = w > 1.0 ? -3.0 : 1.0;  // M + A = -1 above 1 rad/s
+    r.damping(2, 2) = 0.6;
+    return r;
+  };
+  const NaturalMode mode = natural_mode(2, m, c, radiation);
+  EXPECT_FALSE(mode.converged);
+  EXPECT_TRUE(std::isfinite(mode.frequency)) << mode.frequency;
+  EXPECT_GT(mode.frequency, 0.0);
+  EXPECT_TRUE(std::isfinite(mode.period));
+  EXPECT_TRUE(std::isfinite(mode.damping_ratio));
+}
+
 }  // namespace
 }  // namespace seastrip

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 #include <numbers>
 
 #include "seastrip/core/error.hpp"
@@ -56,6 +58,35 @@ TEST(HalfCircle, HeaveDampingFromTheRadiatedWave) {
   EXPECT_LT(model.solve(10.0, 3.0, 0.001, env)->coefficients().b33, 0.02 * 22346.03);
   EXPECT_LT(model.solve(10.0, 3.0, 8.0, env)->coefficients().b33, 0.02 * 22346.03);
   EXPECT_GT(s->coefficients().b22, 0.0);
+}
+
+// The sway damping of eq. 3.39 falls with frequency (Ursell's semicircle
+// radiates ever less), until the multipole solution's truncation floor,
+// K R ~ 200 (half_circle.cpp); past it the method used to return 1e23-1e36
+// with no error. Within the range it must keep falling; beyond, the
+// frequency is refused naming itself, the breadth and the method.
+TEST(HalfCircle, HighFrequencySwayDampingFallsThenIsRefused) {
+  const Environment env;
+  const HalfCircleSectionModel model;
+  const double R = 1.0;
+  double previous = std::numeric_limits<double>::infinity();
+  for (const double kr : {10.0, 40.0, 90.0}) {
+    SCOPED_TRACE(kr);
+    const double omega = std::sqrt(kr * env.g / R);
+    const double b22 = model.solve(2.0 * R, R, omega, env)->coefficients().b22;
+    EXPECT_TRUE(std::isfinite(b22));
+    EXPECT_GT(b22, 0.0);
+    EXPECT_LT(b22, previous);
+    previous = b22;
+  }
+  try {
+    model.solve(2.0 * R, R, std::sqrt(1e4 * env.g / R), env);
+    FAIL() << "K R = 1e4 was accepted";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("half-circle method: omega = 313.209 rad/s is beyond its range for B = 2 m"), std::string::npos)
+        << what;
+  }
 }
 
 TEST(HalfCircle, DnvCoefficientScalesHeaveAddedMassOnly) {

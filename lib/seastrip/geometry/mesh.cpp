@@ -1,4 +1,5 @@
 #include "seastrip/geometry/mesh.hpp"
+#include "seastrip/geometry/mesh_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,27 +39,49 @@ int edge_direction(const TriangleMesh& mesh, int t, int a, int b) {
 
 void flip(TriangleMesh& mesh, int t) { std::swap(mesh.triangles(t, 1), mesh.triangles(t, 2)); }
 
-// Merges vertices closer than tol: sort by x, then compare within a sliding
-// window of width tol. Returns the number removed. (A k-d tree would do it
-// too, but the sweep needs no extra dependency and is O(n log n) for meshes,
-// whose vertices are spread out in x.)
+// Merges vertices closer than tol. Vertices are visited in order of x; each
+// one not yet merged claims every unmerged vertex within tol of it, found in
+// a hash grid of cells of size tol (the 27 cells around it), so the cost
+// stays linear even for a hostile mesh whose vertices all share one x (a
+// sweep over x alone would compare every pair). Returns the number removed.
 Eigen::Index merge_vertices(TriangleMesh& mesh, double tol) {
   const Eigen::Index n = mesh.vertex_count();
   std::vector<int> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return mesh.vertices(a, 0) < mesh.vertices(b, 0); });
+  // Cells at least tol wide (so a neighbour within tol is in one of the 27),
+  // counted from the bounding box's corner, at most 1e12 of them along the
+  // diagonal: the indices fit in 64 bits whatever the tolerance. The key
+  // mixes the three; a collision only costs a comparison.
+  const Eigen::AlignedBox3d box = mesh.bounding_box();
+  const double size = std::max(tol, 1e-12 * box.diagonal().norm());
+  const Eigen::Vector3d corner = box.min();
+  auto cell = [&](Eigen::Index v, int axis) {
+    return static_cast<std::int64_t>(std::floor((mesh.vertices(v, axis) - corner(axis)) / size));
+  };
+  auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) {
+    return static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(j) * 0xC2B2AE3D27D4EB4Full ^
+           static_cast<std::uint64_t>(k) * 0x165667B19E3779F9ull;
+  };
+  std::unordered_map<std::uint64_t, std::vector<int>> grid;
+  grid.reserve(static_cast<std::size_t>(n));
+  for (Eigen::Index v = 0; v < n; ++v) grid[key(cell(v, 0), cell(v, 1), cell(v, 2))].push_back(static_cast<int>(v));
   std::vector<int> representative(static_cast<std::size_t>(n), -1);
   const double tol2 = tol * tol;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const int vi = order[i];
     if (representative[vi] >= 0) continue;
     representative[vi] = vi;
-    for (std::size_t j = i + 1; j < order.size(); ++j) {
-      const int vj = order[j];
-      if (mesh.vertices(vj, 0) - mesh.vertices(vi, 0) > tol) break;
-      if (representative[vj] < 0 && (mesh.vertices.row(vj) - mesh.vertices.row(vi)).squaredNorm() <= tol2)
-        representative[vj] = vi;
-    }
+    const std::int64_t ci = cell(vi, 0), cj = cell(vi, 1), ck = cell(vi, 2);
+    for (std::int64_t di = -1; di <= 1; ++di)
+      for (std::int64_t dj = -1; dj <= 1; ++dj)
+        for (std::int64_t dk = -1; dk <= 1; ++dk) {
+          const auto it = grid.find(key(ci + di, cj + dj, ck + dk));
+          if (it == grid.end()) continue;
+          for (int vj : it->second)
+            if (representative[vj] < 0 && (mesh.vertices.row(vj) - mesh.vertices.row(vi)).squaredNorm() <= tol2)
+              representative[vj] = vi;
+        }
   }
   std::vector<int> new_index(static_cast<std::size_t>(n), -1);
   int kept = 0;
@@ -279,19 +302,28 @@ double enclosed_volume(const TriangleMesh& mesh) {
   return six_v / 6.0;
 }
 
-MeshReport repair(TriangleMesh& mesh, const RepairOptions& options) {
+void check_mesh(const TriangleMesh& mesh) {
   if (mesh.vertex_count() == 0 || mesh.triangle_count() == 0) throw GeometryError("the mesh has no triangles");
   for (Eigen::Index i = 0; i < mesh.vertex_count(); ++i)
     if (!mesh.vertices.row(i).allFinite())
       throw GeometryError(fmt::format("vertex {} has a non-finite coordinate ({}, {}, {})", i, mesh.vertices(i, 0),
                                       mesh.vertices(i, 1), mesh.vertices(i, 2)));
+    else if (mesh.vertices.row(i).cwiseAbs().maxCoeff() > 1e5)
+      throw GeometryError(fmt::format("vertex {} at ({}, {}, {}) is more than 1e5 m (100 km) from the origin: "
+                                      "a wrong unit (hull.scale)?",
+                                      i, mesh.vertices(i, 0), mesh.vertices(i, 1), mesh.vertices(i, 2)));
   for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t)
     for (int e = 0; e < 3; ++e)
       if (mesh.triangles(t, e) < 0 || mesh.triangles(t, e) >= mesh.vertex_count())
         throw GeometryError(fmt::format("triangle {} refers to vertex {}, the mesh has {}", t, mesh.triangles(t, e),
                                         mesh.vertex_count()));
+}
+
+MeshReport repair(TriangleMesh& mesh, const RepairOptions& options) {
+  check_mesh(mesh);
   const double diag = diagonal(mesh);
   if (!(diag > 0.0)) throw GeometryError("the mesh has zero extent");
+  if (diag < 1e-6) throw GeometryError(fmt::format("the mesh spans {:g} m; expected at least a micrometre", diag));
 
   MeshReport report;
   report.merged_vertices = merge_vertices(mesh, options.merge_tolerance * diag);

@@ -46,7 +46,13 @@ NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffnes
   RadiationMatrices r;
   for (mode.iterations = 1; mode.iterations <= 50; ++mode.iterations) {
     r = radiation_at(w);
-    const double next = std::sqrt(c / (m + r.added_mass(dof, dof)));
+    // A negative added mass larger than the body's own (a spiky or
+    // self-intersecting hull can give one) leaves omega^2 (M + A) = C without
+    // a real root here: stop at the last frequency, not converged, rather
+    // than carry the square root of a negative number into the next solve.
+    const double virtual_mass = m + r.added_mass(dof, dof);
+    if (!(virtual_mass > 0.0) || !std::isfinite(virtual_mass)) break;
+    const double next = std::sqrt(c / virtual_mass);
     const bool done = std::abs(next - w) <= 1e-8 * w;
     // Under-relaxed: A(omega) falls with omega near heave resonance, which can
     // make the plain iteration oscillate.
@@ -60,12 +66,14 @@ NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffnes
   mode.frequency = w;
   mode.period = 2.0 * std::numbers::pi / w;
   mode.added = r.added_mass(dof, dof);
-  mode.damping_ratio = (r.damping(dof, dof) + extra_damping) / (2.0 * std::sqrt((m + mode.added) * c));
+  // Without a positive virtual mass there is no critical damping to compare with (the mode is flagged unconverged).
+  mode.damping_ratio = m + mode.added > 0.0 ? (r.damping(dof, dof) + extra_damping) / (2.0 * std::sqrt((m + mode.added) * c)) : 0.0;
+  if (!(m + mode.added > 0.0)) mode.converged = false;
   return mode;
 }
 
 double critical_roll_damping(const NaturalMode& roll, const Matrix6d& mass, const Matrix6d& stiffness) {
-  if (!(stiffness(3, 3) > 0.0)) return 0.0;
+  if (!(stiffness(3, 3) > 0.0) || !(mass(3, 3) + roll.added > 0.0)) return 0.0;
   return 2.0 * std::sqrt((mass(3, 3) + roll.added) * stiffness(3, 3));
 }
 

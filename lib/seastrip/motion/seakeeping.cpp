@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <optional>
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/wave/dispersion.hpp"
@@ -23,6 +24,17 @@ Vector6cd solve_with_roll(const SeakeepingResult& r, const RadiationMatrices& ra
   Matrix6d extra = r.extra_damping;
   extra(3, 3) += viscous_roll;
   return solve_motions(we, r.mass, rad, extra, r.stiffness, force);
+}
+
+// An error of a section or of the equations of motion, with the condition
+// that caused it: the wave frequency (and its place in the run's list), the
+// heading and the speed.
+[[noreturn]] void rethrow_at(const Error& e, const SeakeepingInput& in, std::size_t w, std::optional<std::size_t> b,
+                             double speed) {
+  const std::string heading =
+      b ? fmt::format(", heading {:g} deg", in.headings[*b] * 180.0 / 3.141592653589793238) : std::string();
+  throw Error(fmt::format("at wave frequency omega = {:g} rad/s (frequency {} of {}){}, speed {:g} m/s: {}", in.omega[w],
+                          w + 1, in.omega.size(), heading, speed, e.what()));
 }
 
 }  // namespace
@@ -92,7 +104,11 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
   };
   std::vector<RadiationMatrices> grid(nw);
   for (std::size_t w = 0; w < nw; ++w) {
-    grid[w] = strips.radiation(in.omega[w], 0.0);
+    try {
+      grid[w] = strips.radiation(in.omega[w], 0.0);
+    } catch (const Error& e) {
+      rethrow_at(e, in, w, std::nullopt, 0.0);
+    }
     advance();
   }
   auto exact = [&](double w) { return strips.radiation(w, 0.0); };
@@ -137,9 +153,13 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
   bool slow_encounter = false;
   for (std::size_t s = 0; s < ns; ++s) {
     const double U = in.speeds[s];
-    for (std::size_t w = 0; w < nw; ++w) out.radiation[s][w] = U == 0.0 ? grid[w] : strips.radiation(in.omega[w], U);
+    for (std::size_t w = 0; w < nw; ++w) try {
+        out.radiation[s][w] = U == 0.0 ? grid[w] : strips.radiation(in.omega[w], U);
+      } catch (const Error& e) {
+        rethrow_at(e, in, w, std::nullopt, U);
+      }
     for (std::size_t w = 0; w < nw; ++w) {
-      for (std::size_t b = 0; b < nb; ++b) {
+      for (std::size_t b = 0; b < nb; ++b) try {
         const double omega = in.omega[w];
         const double k = wavenumber(omega, in.environment);  // finite depth too
         const double we = omega - k * U * std::cos(in.headings[b]);
@@ -166,6 +186,8 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
         }
         out.motion[s][b][w] = x;
         fill_points(in, x, wr, b, w, out.points[s][b][w]);
+      } catch (const Error& e) {
+        rethrow_at(e, in, w, b, U);
       }
       advance();
     }

@@ -78,6 +78,8 @@ class HalfCircleSolution final : public SectionSolution {
 // correcting only the added mass for depth (e.g. Koo & Kim 2015's high-frequency
 // factors) would leave the damping and the forces in deep water, so a finite
 // depth is refused, naming the methods that solve it.
+constexpr double kHalfCircleMaxKR = 200.0;
+
 void check_deep(const Environment& env) {
   if (!env.deep_water())
     throw Error(fmt::format("half-circle method: its closed forms are for deep water, but the water depth is {} m; "
@@ -120,6 +122,18 @@ std::unique_ptr<SectionSolution> HalfCircleSectionModel::solve(double breadth, d
   check(breadth, draft);
   check_deep(env);
   if (!(omega > 0.0)) throw Error(fmt::format("half-circle method: omega must be > 0, got {}", omega));
+  // The damping comes from the radiated-wave ratios of Ursell's semicircle,
+  // solved by multipoles whose truncation stops at 1e-3 of the natural scale
+  // (lewis.cpp). Measured on semicircles of R = 0.05, 1 and 10 m, the
+  // non-dimensional sway damping falls as about (K R)^-1.5 to 2e-3 at K R =
+  // 200, then stalls at that floor and grows (0.16 at K R = 1e4, 1e23 further
+  // on, exit 0). Beyond K R = 200 the ratios are noise: refuse the frequency.
+  const double kr = omega * omega / env.g * 0.5 * breadth;
+  if (kr > kHalfCircleMaxKR)
+    throw Error(fmt::format("half-circle method: omega = {:g} rad/s is beyond its range for B = {:g} m (K B/2 = {:.4g}; "
+                            "Ursell's semicircle damping is resolved up to K B/2 = {:g}, omega = {:.4g} rad/s here): use "
+                            "method 'closefit' or 'lewis'",
+                            omega, breadth, kr, kHalfCircleMaxKR, std::sqrt(kHalfCircleMaxKR * env.g / (0.5 * breadth))));
   SectionCoefficients c = infinite_frequency(breadth, env);
   c.omega = omega;
   // eq. 3.39 with the radiated waves of Ursell's semicircle of the same breadth.

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/input_ranges.hpp"
 
 namespace seastrip::workflow {
 namespace {
@@ -71,11 +72,26 @@ class Reader {
     return v;
   }
 
-  int integer(const YAML::Node& node, const std::string& field, int min) const {
+  int integer(const YAML::Node& node, const std::string& field, int min, int max) const {
     const double v = number(node, field);
-    if (v != std::floor(v) || v < min || v > 1e7)
-      fail(node, field, fmt::format("expected a whole number >= {}, got '{}'", min, node.Scalar()));
+    if (v != std::floor(v) || v < min || v > max)
+      fail(node, field, fmt::format("expected a whole number {} ... {}, got '{}'", min, max, node.Scalar()));
     return static_cast<int>(v);
+  }
+
+  // A number in [lo, hi] (input_ranges.hpp says why each range is what it is).
+  double bounded(const YAML::Node& node, const std::string& field, double lo, double hi, const char* unit) const {
+    const double v = number(node, field);
+    if (!(v >= lo && v <= hi)) fail(node, field, fmt::format("expected {:g} ... {:g} {}, got {}", lo, hi, unit, v));
+    return v;
+  }
+
+  // A length of the ship or the sea [m], |v| <= max_length (or > 0 if `positive`).
+  double length(const YAML::Node& node, const std::string& field, bool positive) const {
+    const double v = positive ? this->positive(node, field) : number(node, field);
+    if (std::abs(v) > input_ranges::max_length)
+      fail(node, field, fmt::format("expected at most {:g} m in size, got {} (a wrong unit?)", input_ranges::max_length, v));
+    return v;
   }
 
   // Any whole number; the caller (or the options' validate()) checks its range.
@@ -124,19 +140,25 @@ std::vector<double> frequency_list(const Reader& r, const YAML::Node& node, cons
     r.check_keys(node, field, {"from", "to", "count"});
     for (const char* k : {"from", "to", "count"})
       if (!node[k]) r.fail(node, field, fmt::format("missing '{}' (a grid is {{from, to, count}})", k));
-    const double from = r.positive(node["from"], field + ".from");
-    const double to = r.positive(node["to"], field + ".to");
-    const int count = r.integer(node["count"], field + ".count", 1);
+    using namespace input_ranges;
+    const double from = r.bounded(node["from"], field + ".from", min_omega, max_omega, "rad/s");
+    const double to = r.bounded(node["to"], field + ".to", min_omega, max_omega, "rad/s");
+    const int count = r.integer(node["count"], field + ".count", 1, max_frequencies);
     if (count > 1 && !(to > from)) r.fail(node["to"], field + ".to", fmt::format("must exceed from = {}", from));
     for (int i = 0; i < count; ++i) omega.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
   } else {
     omega = r.numbers(node, field);
     for (std::size_t i = 0; i < omega.size(); ++i) {
       if (!(omega[i] > 0.0)) r.fail(node, fmt::format("{}[{}]", field, i), "frequencies must be positive");
+      if (!(omega[i] >= input_ranges::min_omega && omega[i] <= input_ranges::max_omega))
+        r.fail(node.IsSequence() ? node[i] : node, fmt::format("{}[{}]", field, i),
+               fmt::format("expected {:g} ... {:g} rad/s, got {}", input_ranges::min_omega, input_ranges::max_omega, omega[i]));
       if (i > 0 && !(omega[i] > omega[i - 1])) r.fail(node, field, "frequencies must increase");
     }
   }
   if (omega.empty()) r.fail(node, field, "no frequencies given");
+  if (omega.size() > static_cast<std::size_t>(input_ranges::max_frequencies))
+    r.fail(node, field, fmt::format("{} frequencies; at most {}", omega.size(), input_ranges::max_frequencies));
   return omega;
 }
 
@@ -358,8 +380,9 @@ OperabilitySection operability_section(const Reader& r, const YAML::Node& op, co
     o.gamma = r.number(op["gamma"], "operability.gamma");
     if (o.gamma < 1.0 || o.gamma > 10.0) r.fail(op["gamma"], "operability.gamma", "expected 1 <= gamma <= 10");
   }
-  if (op["spreading"]) o.spreading = r.positive(op["spreading"], "operability.spreading");
-  if (op["duration_h"]) o.duration = 3600.0 * r.positive(op["duration_h"], "operability.duration_h");
+  // cos^2s spreading: s = 100 is already within a few degrees of long-crested.
+  if (op["spreading"]) o.spreading = r.bounded(op["spreading"], "operability.spreading", 1e-3, 1000.0, "(the exponent s)");
+  if (op["duration_h"]) o.duration = 3600.0 * r.bounded(op["duration_h"], "operability.duration_h", 1e-3, 1e5, "h");
   const YAML::Node cs = op["criteria"];
   if (!cs) r.fail(op, "operability.criteria", "missing: a list of criteria, e.g. {dof: roll, limit_deg: 5}");
   if (!cs.IsSequence() || cs.size() == 0) r.fail(cs, "operability.criteria", "expected a non-empty list of criteria");
@@ -398,8 +421,8 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
     c.hull.offsets_format = r.choice(hull["offsets_format"], "hull.offsets_format", {"seastrip", "pdstrip"}) == "pdstrip"
                                 ? OffsetFormat::pdstrip
                                 : OffsetFormat::seastrip;
-  if (hull["scale"]) c.hull.scale = r.positive(hull["scale"], "hull.scale");
-  if (hull["origin_x"]) c.hull.origin_x = r.number(hull["origin_x"], "hull.origin_x");
+  if (hull["scale"]) c.hull.scale = r.bounded(hull["scale"], "hull.scale", 1e-6, 1e6, "(file units to metres)");
+  if (hull["origin_x"]) c.hull.origin_x = r.length(hull["origin_x"], "hull.origin_x", false);
 
   // loading
   const YAML::Node loading = root["loading"];
@@ -407,34 +430,40 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
   r.check_keys(loading, "loading", {"draft", "trim_deg", "kg", "lcg", "mass", "gyration"});
   if (!loading["draft"]) r.fail(loading, "loading.draft", "missing (m, calm waterline above the lowest point of the hull)");
   if (!loading["kg"]) r.fail(loading, "loading.kg", "missing (m, centre of gravity above the lowest point of the hull)");
-  c.loading.draft = r.positive(loading["draft"], "loading.draft");
-  c.loading.kg = r.number(loading["kg"], "loading.kg");
+  c.loading.draft = r.length(loading["draft"], "loading.draft", true);
+  c.loading.kg = r.length(loading["kg"], "loading.kg", false);
   if (loading["trim_deg"]) {
     const double trim = r.number(loading["trim_deg"], "loading.trim_deg");
     if (std::abs(trim) >= 20.0) r.fail(loading["trim_deg"], "loading.trim_deg", "expected a small angle, |trim| < 20 deg");
     c.loading.trim = trim * std::numbers::pi / 180.0;
   }
-  if (loading["lcg"]) c.loading.lcg = r.number(loading["lcg"], "loading.lcg");
-  if (loading["mass"]) c.loading.mass = r.positive(loading["mass"], "loading.mass");
+  if (loading["lcg"]) c.loading.lcg = r.length(loading["lcg"], "loading.lcg", false);
+  if (loading["mass"]) {
+    c.loading.mass = r.positive(loading["mass"], "loading.mass");
+    if (*c.loading.mass > input_ranges::max_mass)
+      r.fail(loading["mass"], "loading.mass", fmt::format("expected at most {:g} kg, got {}", input_ranges::max_mass, *c.loading.mass));
+  }
   if (loading["gyration"]) {
     const YAML::Node g = loading["gyration"];
     r.check_keys(g, "loading.gyration", {"roll", "pitch", "yaw"});
-    if (g["roll"]) c.loading.gyration.roll = r.positive(g["roll"], "loading.gyration.roll");
-    if (g["pitch"]) c.loading.gyration.pitch = r.positive(g["pitch"], "loading.gyration.pitch");
-    if (g["yaw"]) c.loading.gyration.yaw = r.positive(g["yaw"], "loading.gyration.yaw");
+    if (g["roll"]) c.loading.gyration.roll = r.length(g["roll"], "loading.gyration.roll", true);
+    if (g["pitch"]) c.loading.gyration.pitch = r.length(g["pitch"], "loading.gyration.pitch", true);
+    if (g["yaw"]) c.loading.gyration.yaw = r.length(g["yaw"], "loading.gyration.yaw", true);
   }
 
   // environment
   if (const YAML::Node env = root["environment"]) {
     r.check_keys(env, "environment", {"rho", "g", "depth"});
-    if (env["rho"]) c.environment.rho = r.positive(env["rho"], "environment.rho");
-    if (env["g"]) c.environment.g = r.positive(env["g"], "environment.g");
+    // Water of any planet's ocean, and any planet's gravity: ranges only
+    // against nonsense (1e300 or 1e-300), not against physics.
+    if (env["rho"]) c.environment.rho = r.bounded(env["rho"], "environment.rho", 1.0, 1e5, "kg/m^3");
+    if (env["g"]) c.environment.g = r.bounded(env["g"], "environment.g", 0.01, 1000.0, "m/s^2");
     if (env["depth"]) {
       const YAML::Node d = env["depth"];
       if (d.IsScalar() && d.Scalar() == "deep")
         c.environment.depth = std::numeric_limits<double>::infinity();
       else
-        c.environment.depth = r.positive(d, "environment.depth");
+        c.environment.depth = r.length(d, "environment.depth", true);
     }
   }
 
@@ -443,17 +472,36 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
     r.check_keys(a, "analysis",
                  {"method", "strips", "strip_spacing", "omega", "headings_deg", "speeds", "roll_damping", "numerics"});
     if (a["method"]) c.analysis.method = r.choice(a["method"], "analysis.method", {"halfcircle", "lewis", "closefit"});
-    if (a["strips"]) c.analysis.strips.count = r.integer(a["strips"], "analysis.strips", 1);
+    if (a["strips"]) c.analysis.strips.count = r.integer(a["strips"], "analysis.strips", 1, input_ranges::max_strips);
     if (a["strip_spacing"])
       c.analysis.strips.spacing = r.choice(a["strip_spacing"], "analysis.strip_spacing", {"uniform", "cosine"}) == "cosine"
                                       ? StripSpacing::cosine
                                       : StripSpacing::uniform;
     if (a["omega"]) c.analysis.omega = frequency_list(r, a["omega"], "analysis.omega");
-    if (a["headings_deg"]) c.analysis.headings_deg = r.numbers(a["headings_deg"], "analysis.headings_deg");
+    if (a["headings_deg"]) {
+      const YAML::Node h = a["headings_deg"];
+      c.analysis.headings_deg = r.numbers(h, "analysis.headings_deg");
+      if (c.analysis.headings_deg.size() > static_cast<std::size_t>(input_ranges::max_headings))
+        r.fail(h, "analysis.headings_deg", fmt::format("{} headings; at most {}", c.analysis.headings_deg.size(), input_ranges::max_headings));
+      for (std::size_t i = 0; i < c.analysis.headings_deg.size(); ++i)
+        if (std::abs(c.analysis.headings_deg[i]) > input_ranges::max_abs_heading_deg)
+          r.fail(h.IsSequence() ? h[i] : h, fmt::format("analysis.headings_deg[{}]", i),
+                 fmt::format("expected -{0:g} ... {0:g} deg, got {1}", input_ranges::max_abs_heading_deg, c.analysis.headings_deg[i]));
+      if (c.analysis.headings_deg.empty()) r.fail(h, "analysis.headings_deg", "no headings given");
+    }
     if (a["speeds"]) {
-      c.analysis.speeds = r.numbers(a["speeds"], "analysis.speeds");
-      for (double u : c.analysis.speeds)
-        if (u < 0.0) r.fail(a["speeds"], "analysis.speeds", "speeds must be >= 0 (use the heading for direction)");
+      const YAML::Node sp = a["speeds"];
+      c.analysis.speeds = r.numbers(sp, "analysis.speeds");
+      if (c.analysis.speeds.size() > static_cast<std::size_t>(input_ranges::max_speeds))
+        r.fail(sp, "analysis.speeds", fmt::format("{} speeds; at most {}", c.analysis.speeds.size(), input_ranges::max_speeds));
+      for (std::size_t i = 0; i < c.analysis.speeds.size(); ++i) {
+        const double u = c.analysis.speeds[i];
+        const YAML::Node at = sp.IsSequence() ? sp[i] : sp;
+        if (u < 0.0) r.fail(at, "analysis.speeds", "speeds must be >= 0 (use the heading for direction)");
+        if (u > input_ranges::max_speed)
+          r.fail(at, fmt::format("analysis.speeds[{}]", i), fmt::format("expected at most {:g} m/s, got {}", input_ranges::max_speed, u));
+      }
+      if (c.analysis.speeds.empty()) r.fail(sp, "analysis.speeds", "no speeds given");
     }
     if (a["roll_damping"]) {
       const YAML::Node rd = a["roll_damping"];
@@ -472,7 +520,7 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
                                       : ViscousRollDamping::none;
       }
       if (rd["wave_amplitude"])
-        o.wave_amplitude = r.positive(rd["wave_amplitude"], "analysis.roll_damping.wave_amplitude");
+        o.wave_amplitude = r.length(rd["wave_amplitude"], "analysis.roll_damping.wave_amplitude", true);
     }
     if (a["numerics"]) c.analysis.numerics = numerics_section(r, a["numerics"], c.analysis.method);
   }
@@ -491,7 +539,7 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
       for (int k = 0; k < 3; ++k) {
         const char* key = k == 0 ? "x" : k == 1 ? "y" : "z";
         if (!p[key]) r.fail(p, field + "." + key, "missing (m, body frame)");
-        mp.position[k] = r.number(p[key], field + "." + key);
+        mp.position[k] = r.length(p[key], field + "." + key, false);
       }
       for (const MotionPoint& other : c.points)
         if (other.name == mp.name)
@@ -512,9 +560,9 @@ CaseFile parse_case(const std::string& yaml, const std::filesystem::path& source
         for (const char* k : {"length", "height"})
           if (!bk[k]) r.fail(bk, field + "." + k, "missing (m)");
         BilgeKeel keel;
-        keel.length = r.positive(bk["length"], field + ".length");
-        keel.height = r.positive(bk["height"], field + ".height");
-        if (bk["x"]) keel.x_centre = r.number(bk["x"], field + ".x");
+        keel.length = r.length(bk["length"], field + ".length", true);
+        keel.height = r.length(bk["height"], field + ".height", true);
+        if (bk["x"]) keel.x_centre = r.length(bk["x"], field + ".x", false);
         c.appendages.bilge_keels.push_back(keel);
       }
     }

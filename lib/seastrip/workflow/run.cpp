@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <utility>
 
+#include "seastrip/core/error.hpp"
 #include "seastrip/section/section_options.hpp"
 
 namespace seastrip::workflow {
@@ -20,19 +21,28 @@ CaseRun run_prepared_case(PreparedCase prepared, const Progress& progress) {
   run.input = seakeeping_input(run.prepared);
   const AnalysisOptions& analysis = run.prepared.case_file.analysis;
   run.model = make_section_model(analysis.method, analysis.numerics.section);
-  if (run.input.environment.deep_water()) {
-    // One StripTheory for the run and the mean forces: they reuse its cached
-    // sections (about 1.5% more time; docs/performance.md#bench_drift).
-    SeakeepingWithMeanDrift both = run_seakeeping_with_mean_drift(run.input, *run.model, {}, progress);
-    run.result = std::move(both.seakeeping);
-    run.drift = std::move(both.drift);
-  } else {
-    // The mean-force formulas (drift/mean_drift.hpp) are deep-water ones: in
-    // finite depth the run has none, and says so where they would be written.
-    run.result = run_seakeeping(run.input, *run.model, progress);
-    run.drift.warnings.push_back(fmt::format(
-        "mean wave forces: not computed in water of finite depth ({:g} m); the drift module's formulas are for deep water",
-        run.input.environment.depth));
+  // A section or the equations of motion failing at some condition is this
+  // case's input at that condition: the message says which (strip and x,
+  // wave frequency, heading, speed); this adds the case file.
+  try {
+    if (run.input.environment.deep_water()) {
+      // One StripTheory for the run and the mean forces: they reuse its cached
+      // sections (about 1.5% more time; docs/performance.md#bench_drift).
+      SeakeepingWithMeanDrift both = run_seakeeping_with_mean_drift(run.input, *run.model, {}, progress);
+      run.result = std::move(both.seakeeping);
+      run.drift = std::move(both.drift);
+    } else {
+      // The mean-force formulas (drift/mean_drift.hpp) are deep-water ones: in
+      // finite depth the run has none, and says so where they would be written.
+      run.result = run_seakeeping(run.input, *run.model, progress);
+      run.drift.warnings.push_back(fmt::format(
+          "mean wave forces: not computed in water of finite depth ({:g} m); the drift module's formulas are for deep water",
+          run.input.environment.depth));
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError(run.prepared.case_file.path.string(), "analysis", e.what());
   }
   // The strip layout is the slicer's, which the engine does not see: beside the strip count.
   auto& record = run.result.numerics;

@@ -1,0 +1,1 @@
+seastrip_test(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp LINK seastrip_fuzz_targets)
