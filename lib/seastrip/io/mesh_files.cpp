@@ -231,8 +231,11 @@ void check_ply(std::string_view bytes, const std::string& source) {
       have_format = true;
     } else if (w[0] == "element") {
       std::uint64_t n = 0;
-      if (w.size() != 3 || std::from_chars(w[2].data(), w[2].data() + w[2].size(), n).ptr != w[2].data() + w[2].size())
-        fail(line_no, "expected 'element <name> <count>' with a whole count >= 0");
+      // A count beyond 64 bits is out of range, not 0 (assimp reads it as a huge one).
+      const auto parsed = w.size() == 3 ? std::from_chars(w[2].data(), w[2].data() + w[2].size(), n)
+                                        : std::from_chars_result{nullptr, std::errc::invalid_argument};
+      if (parsed.ec != std::errc() || parsed.ptr != w[2].data() + w[2].size())
+        fail(line_no, "expected 'element <name> <count>' with a whole count >= 0 (below 2^64)");
       elements.push_back({std::string(w[1]), n, 0, line_no, 0, {}});
     } else if (w[0] == "property") {
       if (elements.empty()) fail(line_no, "a property before the first element");
