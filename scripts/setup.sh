@@ -20,6 +20,7 @@ packages=(
   python3-numpy python3-xarray python3-netcdf4   # its arrays, datasets and netCDF reading
   python3-dask python3-distributed               # sweeps on a Dask cluster
   python3-pytest         # the Python tests
+  clang-14 libclang-rt-14-dev   # the libFuzzer harnesses (fuzz/, scripts/fuzz.sh); not needed to build or test
 )
 
 missing=()

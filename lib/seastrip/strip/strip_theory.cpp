@@ -320,7 +320,8 @@ void StripTheory::solve_frequencies(const std::vector<double>& frequencies) cons
         try {
           sets[f]->solutions[i] = prepared_[i]->solve(todo[f], env_);
         } catch (const Error& e) {
-          throw Error(fmt::format("strip {} at x = {:.4g} m ({} method): {}", i + 1, s.x, model_.name(), e.what()));
+          throw Error(fmt::format("strip {} at x = {:.4g} m ({} method), frequency of oscillation {:g} rad/s: {}", i + 1,
+                                  s.x, model_.name(), todo[f], e.what()));
         }
       }
     } catch (...) {
