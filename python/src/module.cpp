@@ -174,6 +174,46 @@ WaveSpectrum spectrum(const std::string& shape, double hs, double tp, double gam
   throw InputError("sea", "spectrum", fmt::format("unknown spectrum '{}'; known: jonswap, pm, torsethaugen", shape));
 }
 
+// The keyword options of seastrip.barge and seastrip.compare_barge (a dict;
+// None or absent: not given), read into the closed forms' types.
+class BargeKeywords {
+ public:
+  explicit BargeKeywords(const py::dict& options) : options_(options) {}
+
+  double number(const char* key, double fallback) const {
+    return options_.contains(key) && !options_[key].is_none() ? options_[key].cast<double>() : fallback;
+  }
+  bool given(const char* key) const { return options_.contains(key) && !options_[key].is_none(); }
+
+  // Length, breadth and draft positive and finite, KG finite; the roll radius
+  // and depth NaN when not given (the closed forms' defaults then).
+  BargeParticulars particulars() const {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    BargeParticulars p;
+    p.length = number("length", nan);
+    p.breadth = number("breadth", nan);
+    p.draft = number("draft", nan);
+    p.kg = number("kg", nan);
+    p.roll_gyration = number("roll_gyration", nan);
+    p.depth = number("depth", nan);
+    for (const char* key : {"length", "breadth", "draft"}) {
+      const double v = number(key, nan);
+      if (!(v > 0.0) || !std::isfinite(v)) throw InputError("barge", key, "expected a positive number [m]");
+    }
+    if (!std::isfinite(p.kg)) throw InputError("barge", "kg", "expected a number [m]");
+    return p;
+  }
+  Environment environment() const {
+    Environment env;
+    env.rho = number("rho", env.rho);
+    env.g = number("g", env.g);
+    return env;
+  }
+
+ private:
+  const py::dict& options_;
+};
+
 }  // namespace
 }  // namespace seastrip::python
 
@@ -332,25 +372,13 @@ PYBIND11_MODULE(_seastrip, m) {
   m.def(
       "compare_barge",
       [](const py::dict& options) {
-        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-        const auto number = [&](const char* key, double fallback) {
-          return options.contains(key) && !options[key].is_none() ? options[key].cast<double>() : fallback;
-        };
+        const BargeKeywords keywords(options);
         workflow::BargeComparisonInput in;
-        in.particulars.length = number("length", nan);
-        in.particulars.breadth = number("breadth", nan);
-        in.particulars.draft = number("draft", nan);
-        in.particulars.kg = number("kg", nan);
-        in.particulars.roll_gyration = number("roll_gyration", nan);
-        in.particulars.depth = number("depth", nan);
-        for (const char* key : {"length", "breadth", "draft"})
-          if (!(number(key, nan) > 0.0)) throw InputError("barge", key, "expected a positive number [m]");
-        if (!std::isfinite(in.particulars.kg)) throw InputError("barge", "kg", "expected a number [m]");
-        in.environment.rho = number("rho", in.environment.rho);
-        in.environment.g = number("g", in.environment.g);
-        in.heave_damping_ratio = number("heave_damping_ratio", in.heave_damping_ratio);
-        in.roll_damping_ratio = number("roll_damping_ratio", in.roll_damping_ratio);
-        const double strips = number("strips", in.strips);
+        in.particulars = keywords.particulars();
+        in.environment = keywords.environment();
+        in.heave_damping_ratio = keywords.number("heave_damping_ratio", in.heave_damping_ratio);
+        in.roll_damping_ratio = keywords.number("roll_damping_ratio", in.roll_damping_ratio);
+        const double strips = keywords.number("strips", in.strips);
         if (!(strips >= 2 && strips <= 1000 && std::floor(strips) == strips))
           throw InputError("barge", "strips", "expected a whole number from 2 to 1000");
         in.strips = static_cast<int>(strips);
@@ -367,29 +395,18 @@ PYBIND11_MODULE(_seastrip, m) {
       "barge",
       [](const py::dict& options) {
         constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-        const auto number = [&](const char* key, double fallback) {
-          return options.contains(key) && !options[key].is_none() ? options[key].cast<double>() : fallback;
-        };
+        const BargeKeywords keywords(options);
         workflow::BargeJob job;
-        job.particulars.length = number("length", nan);
-        job.particulars.breadth = number("breadth", nan);
-        job.particulars.draft = number("draft", nan);
-        job.particulars.kg = number("kg", nan);
-        job.particulars.roll_gyration = number("roll_gyration", nan);
-        job.particulars.depth = number("depth", nan);
-        for (const char* key : {"length", "breadth", "draft"})
-          if (!(number(key, nan) > 0.0)) throw InputError("barge", key, "expected a positive number [m]");
-        if (!std::isfinite(job.particulars.kg)) throw InputError("barge", "kg", "expected a number [m]");
-        job.environment.rho = number("rho", job.environment.rho);
-        job.environment.g = number("g", job.environment.g);
-        job.heave_damping_ratio = number("heave_damping_ratio", job.heave_damping_ratio);
-        job.roll_damping_ratio = number("roll_damping_ratio", job.roll_damping_ratio);
-        if (options.contains("wave_period") && !options["wave_period"].is_none()) {
+        job.particulars = keywords.particulars();
+        job.environment = keywords.environment();
+        job.heave_damping_ratio = keywords.number("heave_damping_ratio", job.heave_damping_ratio);
+        job.roll_damping_ratio = keywords.number("roll_damping_ratio", job.roll_damping_ratio);
+        if (keywords.given("wave_period")) {
           workflow::BargeWave w;
-          w.period = number("wave_period", nan);
-          w.height = number("wave_height", 2.0);
-          w.heading_deg = number("heading_deg", nan);
-          w.speed = number("speed", 0.0);
+          w.period = keywords.number("wave_period", nan);
+          w.height = keywords.number("wave_height", 2.0);
+          w.heading_deg = keywords.number("heading_deg", nan);
+          w.speed = keywords.number("speed", 0.0);
           if (!(w.period > 0.0)) throw InputError("barge", "wave_period", "expected a positive period [s]");
           if (!(w.height >= 0.0)) throw InputError("barge", "wave_height", "expected a height >= 0 [m]");
           job.wave = w;
