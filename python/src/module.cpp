@@ -153,6 +153,12 @@ py::dict raw_dataset(const io::LabelledDataset& ds) {
   return out;
 }
 
+// A case read and prepared (floated, sliced), with the GIL released.
+workflow::PreparedCase prepared(const CaseData& c) {
+  py::gil_scoped_release release;
+  return workflow::prepare_case(parse(c));
+}
+
 // A case's run with the GIL released.
 workflow::CaseRun run(const CaseData& c) {
   py::gil_scoped_release release;
@@ -243,23 +249,13 @@ PYBIND11_MODULE(_seastrip, m) {
       "Reads a case (text, source path, overrides) as a file is read; returns its name.");
 
   m.def("hydrostatics", [](const std::string& text, const std::string& source, const py::list& overrides) {
-    const CaseData c = case_data(text, source, overrides);
-    std::optional<workflow::PreparedCase> pc;
-    {
-      py::gil_scoped_release release;
-      pc = workflow::prepare_case(parse(c));
-    }
-    return py::make_tuple(json_value(presentation::hydrostatics_json(*pc)), pc->warnings);
+    const workflow::PreparedCase pc = prepared(case_data(text, source, overrides));
+    return py::make_tuple(json_value(presentation::hydrostatics_json(pc)), pc.warnings);
   });
 
   m.def("sections", [](const std::string& text, const std::string& source, const py::list& overrides) {
-    const CaseData c = case_data(text, source, overrides);
-    std::optional<workflow::PreparedCase> pc;
-    {
-      py::gil_scoped_release release;
-      pc = workflow::prepare_case(parse(c));
-    }
-    return py::make_tuple(json_value(presentation::sections_json(*pc)), pc->warnings);
+    const workflow::PreparedCase pc = prepared(case_data(text, source, overrides));
+    return py::make_tuple(json_value(presentation::sections_json(pc)), pc.warnings);
   });
 
   m.def(
