@@ -16,8 +16,9 @@ def from_raw(raw) -> xr.Dataset:
     """One speed's dataset, complex values still split (the file's layout)."""
     coords, data_vars = {}, {}
     for name, dims, values, attrs, is_coordinate in raw["variables"]:
-        if isinstance(values, list):  # labels
-            values = np.array(values, dtype=str)
+        if isinstance(values, list):  # labels or flags, flat in row-major order
+            sizes = dict(raw["dims"])
+            values = np.array(values, dtype=str).reshape([sizes[d] for d in dims])
         variable = xr.Variable(dims, values, attrs=dict(attrs))
         (coords if is_coordinate else data_vars)[name] = variable
     return xr.Dataset(data_vars=data_vars, coords=coords, attrs=dict(raw["attrs"]))

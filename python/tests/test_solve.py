@@ -160,3 +160,15 @@ def test_mean_drift_force_is_the_rao_documents(hulls):
     # Beam seas on a long box: the sway drift pushes the box along the waves (+y for beta = 90 deg).
     sway = ds["seastrip_mean_drift_force"].sel(wave_direction=np.pi / 2, seastrip_drift_dof="Sway")
     assert float(sway.max()) > 0.0
+
+
+def test_validity_flags_are_the_rao_documents(hulls):
+    case = _wigley_at_speed(hulls)
+    ds = seastrip.solve(case, sectional=False)
+    doc = seastrip.rao(case)
+    flags = ds["seastrip_validity"].transpose("forward_speed", "wave_direction", "omega").values
+    expected = [[[" ".join(point) for point in heading] for heading in speed] for speed in doc["validity"]]
+    assert flags.tolist() == expected
+    # Following seas at speed meet the low encounter frequencies.
+    assert any("encounter_frequency_below_limit" in f for f in flags.ravel())
+    assert "encounter_frequency_below_limit:" in ds["seastrip_validity"].attrs["seastrip_flag_meanings"]

@@ -188,6 +188,16 @@ LabelledDataset capytaine_dataset(const HydroDatabase& db, std::size_t s) {
          "Surge, Sway: N/m^2; Yaw: N m/m^2")
         .attribute("seastrip_method", db.mean_drift_method);
   }
+  if (!db.validity.empty()) {
+    // Per point, the flags separated by spaces ("" where none applies), as
+    // CF's flag_meanings lists its words; their meanings one per line.
+    std::vector<std::string> flags(nw * nb);
+    for (std::size_t w = 0; w < nw; ++w)
+      for (std::size_t b = 0; b < nb; ++b) flags[w * nb + b] = fmt::format("{}", fmt::join(db.validity[s][b][w], " "));
+    ds.add("seastrip_validity", {"omega", "wave_direction"}, std::move(flags))
+        .attribute("long_name", "seastrip validity flags of the point (space-separated; empty: none applies)")
+        .attribute("seastrip_flag_meanings", fmt::format("{}", fmt::join(db.validity_meanings, "\n")));
+  }
   // Zero-speed quantities, in every speed's dataset so that they concatenate.
   ds.add_dimension("seastrip_natural_mode", 3);
   ds.add("seastrip_natural_mode", {"seastrip_natural_mode"}, std::vector<std::string>{"Heave", "Roll", "Pitch"});

@@ -41,7 +41,8 @@
 // seastrip_extra_damping, seastrip_viscous_roll_damping (omega,
 // wave_direction; with viscous roll damping only), seastrip_mean_drift_force
 // (omega, wave_direction, seastrip_drift_dof: Surge, Sway, Yaw; per zeta_a^2,
-// when the run has mean forces), seastrip_natural_period
+// when the run has mean forces), seastrip_validity (omega, wave_direction;
+// text: each point's validity flags, space-separated), seastrip_natural_period
 // (seastrip_natural_mode: Heave, Roll, Pitch), and the zero-speed
 // seastrip_added_mass_infinite_frequency and sectional coefficients
 // section_a22 ... section_b34 (omega, section_x) with section_x and section_dx

@@ -10,6 +10,7 @@
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/section/section_options.hpp"
+#include "seastrip/workflow/validity.hpp"
 
 namespace seastrip::workflow {
 
@@ -134,6 +135,8 @@ io::HydroDatabase hydro_database(const CaseRun& run, bool with_sectional) {
   db.case_name = pc.case_file.name;
   db.method = std::string(model.name());
   for (const auto& w : pc.warnings) db.warnings.push_back(w);
+  db.validity = validity_flags(run);
+  for (const ValidityFlag& f : kValidityFlags) db.validity_meanings.push_back(fmt::format("{}: {}", f.name, f.meaning));
   if (!run.drift.force.empty()) {
     db.mean_drift_force.resize(run.drift.force.size());
     for (std::size_t s = 0; s < run.drift.force.size(); ++s) {
