@@ -25,7 +25,7 @@ points:
   # The starboard deck edge is the weather side for the headings above (waves
   # travel towards port): where green water comes on board in beam seas.
   - {name: deck edge midships stbd, x: 0.0, y: -13.715, z: 2.10}
-# `seastrip operability north-sea-barge.yaml` (issue 6 section 3). Criteria for a
+# `seastrip operability north-sea-barge.yaml` (README, Operability). Criteria for a
 # deck-cargo barge in the spirit of marine-operations practice: the limits are
 # examples to be replaced by the project's (the roll limit, the 0.2 g vertical and
 # 0.25 g transverse cargo accelerations, deck wetness).

@@ -4,7 +4,7 @@
 // and global attributes. It is the one description of a run's results that
 // every array exporter reads: the netCDF writer writes it as it is, and the
 // Python package turns the same object into an xarray.Dataset, so the file
-// and the in-memory dataset cannot drift apart (docs/design.md, "Formats").
+// and the in-memory dataset cannot drift apart (docs/design.md, "io").
 //
 // Coordinates follow xarray's rules: a variable named as a dimension is that
 // dimension's coordinate; a variable marked `coordinate` is an auxiliary
