@@ -128,18 +128,24 @@ std::vector<Point2> panel_nodes(const std::vector<Point2>& input, int panels, do
   return nodes;
 }
 
-// Solves A X = B (B overwritten by X): Gaussian elimination with partial pivoting
-// (Golub & Van Loan, Matrix Computations, alg. 3.4.1) on the real and imaginary
-// parts held apart. Why not Eigen::PartialPivLU: at the P ~ 20..80 unknowns of a
-// section it spends as long as the elimination on std::abs (hypot) for the matrix
-// 1-norm it keeps for rcond() and for the pivot search; this pivots on |a|^2 and
-// needs neither. Split parts make the rank-1 update four plain real
+// A complex matrix as its real and imaginary parts: the form the influence
+// matrices are assembled and eliminated in.
+struct SplitMatrix {
+  Eigen::MatrixXd re, im;
+};
+
+// Solves A X = B (A destroyed, B overwritten by X): Gaussian elimination with
+// partial pivoting (Golub & Van Loan, Matrix Computations, alg. 3.4.1) on the real
+// and imaginary parts held apart. Why not Eigen::PartialPivLU: at the P ~ 20..80
+// unknowns of a section it spends as long as the elimination on std::abs (hypot)
+// for the matrix 1-norm it keeps for rcond() and for the pivot search; this pivots
+// on |a|^2 and needs neither. Split parts make the rank-1 update four plain real
 // multiply-adds over contiguous columns, which vectorise (interleaved std::complex
 // products do not, and carry the __muldc3 NaN branch).
-SEASTRIP_VECTOR_CLONES void solve_in_place(const Eigen::MatrixXcd& A, Eigen::Ref<Eigen::MatrixXcd> B) {
-  const Index n = A.rows(), m = B.cols();
-  Eigen::MatrixXd ar = A.real(), ai = A.imag();
-  Eigen::MatrixXd br = B.real(), bi = B.imag();
+SEASTRIP_VECTOR_CLONES void solve_in_place(SplitMatrix& A, Eigen::MatrixXd& br, Eigen::MatrixXd& bi) {
+  const Index n = A.re.rows(), m = br.cols();
+  Eigen::MatrixXd& ar = A.re;
+  Eigen::MatrixXd& ai = A.im;
   // x -= l u over a column segment (parts xr, xi, lr, li), u a complex scalar.
   // (__restrict: the four columns never overlap, which lets the loop vectorise.)
   auto update = [](double* __restrict xr, double* __restrict xi, const double* __restrict lr,
@@ -187,8 +193,94 @@ SEASTRIP_VECTOR_CLONES void solve_in_place(const Eigen::MatrixXcd& A, Eigen::Ref
       update(xr, xi, ar.col(k).data(), ai.col(k).data(), xr[k], xi[k], k);
     }
   }
-  B.real() = br;
-  B.imag() = bi;
+}
+
+// The wave part of a body row's entries (field point f, its mirror the second
+// image) for `count` panels: the k-th has its ends at a + k and b + k in the
+// per-end arrays (a run of consecutive panels, b = a + 1, or a single panel).
+// wave_panel_integral written out for what a body row needs: with 1/c = t_z + i t_y
+// (green_function.cpp) and nu = n_z + i n_y (the field normal, mirrored),
+// d/dn = -2 Re(dH mu) + 2 pi i Re(dE mu), mu = nu / c, and the value
+// -2 Re(dPhi / c) / K + 2 pi i Re(dE / c) / K; written to row buffers as the
+// symmetric and antisymmetric combinations of the two images (the row of A_s and
+// of A_a, of pot_s and of pot_a), which the caller adds into the matrices.
+struct BodyRowWave {
+  // Per image, H, e^v and Phi = H + ln(-v) at every panel end (complex numbers as
+  // pairs of doubles).
+  const double *h[2], *exp_v[2], *phi[2];
+  const double* tangent_y;  // per panel
+  const double* tangent_z;
+  double normal_y, normal_z, inv_K;
+  // Outputs per panel: d/dn (A_s, A_a) and the value (pot_s, pot_a), real and imaginary parts.
+  double *dn_s_re, *dn_s_im, *dn_a_re, *dn_a_im, *value_s_re, *value_s_im, *value_a_re, *value_a_im;
+};
+template <int Images>
+[[gnu::always_inline]] inline void body_row_wave(const BodyRowWave& w, std::size_t j0, std::size_t a, std::size_t b,
+                                                 std::size_t count) {
+  const double* __restrict ty = w.tangent_y + j0;
+  const double* __restrict tz = w.tangent_z + j0;
+  const double ny = w.normal_y, nz = w.normal_z, inv_K = w.inv_K;
+  // The end values of the two images (the second unused for one).
+  const double* __restrict h0 = w.h[0];
+  const double* __restrict x0 = w.exp_v[0];
+  const double* __restrict p0 = w.phi[0];
+  const double* __restrict h1 = w.h[Images - 1];
+  const double* __restrict x1 = w.exp_v[Images - 1];
+  const double* __restrict p1 = w.phi[Images - 1];
+  double* __restrict dn_s_re = w.dn_s_re + j0;
+  double* __restrict dn_s_im = w.dn_s_im + j0;
+  double* __restrict dn_a_re = w.dn_a_re + j0;
+  double* __restrict dn_a_im = w.dn_a_im + j0;
+  double* __restrict value_s_re = w.value_s_re + j0;
+  double* __restrict value_s_im = w.value_s_im + j0;
+  double* __restrict value_a_re = w.value_a_re + j0;
+  double* __restrict value_a_im = w.value_a_im + j0;
+  // (ivdep: with __restrict alone GCC 12 still finds a dependence it cannot
+  // rule out and leaves the loop scalar.)
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < count; ++k) {
+    const double cr = tz[k], ci = ty[k];
+    double dn_r[Images], dn_i[Images], value_r[Images], value_i[Images];
+    for (int m = 0; m < Images; ++m) {
+      const double* hm = m == 0 ? h0 : h1;
+      const double* xm = m == 0 ? x0 : x1;
+      const double* pm = m == 0 ? p0 : p1;
+      const double nu_r = nz, nu_i = m == 0 ? ny : -ny;
+      const double mur = cr * nu_r - ci * nu_i, mui = cr * nu_i + ci * nu_r;
+      const std::size_t ka = 2 * (a + k), kb = 2 * (b + k);  // (real, imaginary) at the two ends
+      const double dh_r = hm[kb] - hm[ka], dh_i = hm[kb + 1] - hm[ka + 1];
+      const double de_r = xm[kb] - xm[ka], de_i = xm[kb + 1] - xm[ka + 1];
+      const double dp_r = pm[kb] - pm[ka], dp_i = pm[kb + 1] - pm[ka + 1];
+      dn_r[m] = -2.0 * (dh_r * mur - dh_i * mui);
+      dn_i[m] = 2.0 * pi * (de_r * mur - de_i * mui);
+      value_r[m] = -2.0 * inv_K * (dp_r * cr - dp_i * ci);
+      value_i[m] = 2.0 * pi * inv_K * (de_r * cr - de_i * ci);
+    }
+    if constexpr (Images == 2) {
+      dn_s_re[k] = dn_r[0] + dn_r[1];
+      dn_s_im[k] = dn_i[0] + dn_i[1];
+      dn_a_re[k] = dn_r[0] - dn_r[1];
+      dn_a_im[k] = dn_i[0] - dn_i[1];
+      value_s_re[k] = value_r[0] + value_r[1];
+      value_s_im[k] = value_i[0] + value_i[1];
+      value_a_re[k] = value_r[0] - value_r[1];
+      value_a_im[k] = value_i[0] - value_i[1];
+    } else {
+      dn_s_re[k] = dn_r[0];
+      dn_s_im[k] = dn_i[0];
+      value_s_re[k] = value_r[0];
+      value_s_im[k] = value_i[0];
+    }
+  }
+}
+// Compiled for the vector extensions (the loop over the panels vectorises).
+SEASTRIP_VECTOR_CLONES void body_row_wave_mirrored(const BodyRowWave& w, std::size_t j0, std::size_t a, std::size_t b,
+                                                   std::size_t count) {
+  body_row_wave<2>(w, j0, a, b, count);
+}
+SEASTRIP_VECTOR_CLONES void body_row_wave_full(const BodyRowWave& w, std::size_t j0, std::size_t a, std::size_t b,
+                                               std::size_t count) {
+  body_row_wave<1>(w, j0, a, b, count);
 }
 
 }  // namespace
@@ -255,31 +347,6 @@ std::vector<PanelledPiece> panelled_pieces(const Section& section, const CloseFi
   }
   return out;
 }
-
-// The wave part of a body row's entries for one panel (field point and its
-// Images - 1 mirror): wave_panel_integral written out for what a body row needs.
-// With 1/c = t_z + i t_y (green_function.cpp) and nu = n_z + i n_y (the field
-// normal, mirrored), d/dn = -2 Re(dH mu) + 2 pi i Re(dE mu), mu = nu / c, and the
-// value -2 Re(dPhi / c) / K + 2 pi i Re(dE / c) / K; real arithmetic, as
-// std::complex products carry the __muldc3 branch. Images is a template
-// parameter so that the loop over the images unrolls into registers.
-template <int Images>
-struct BodyWaveTerms {
-  std::complex<double> dn[Images], value[Images];
-  BodyWaveTerms(const std::array<std::vector<WaveEndpoint>, 2>& ends, std::size_t ia, std::size_t ib,
-                const Point2& t, const Point2& n, double inv_K) {
-    const double cr = t.z(), ci = t.y();
-    for (std::size_t m = 0; m < static_cast<std::size_t>(Images); ++m) {
-      const WaveEndpoint& ea = ends[m][ia];
-      const WaveEndpoint& eb = ends[m][ib];
-      const double nu_r = n.z(), nu_i = m == 0 ? n.y() : -n.y();
-      const double mur = cr * nu_r - ci * nu_i, mui = cr * nu_i + ci * nu_r;
-      const std::complex<double> dh = eb.h - ea.h, de = eb.exp_v - ea.exp_v, dp = eb.phi - ea.phi;
-      dn[m] = {-2.0 * (dh.real() * mur - dh.imag() * mui), 2.0 * pi * (de.real() * mur - de.imag() * mui)};
-      value[m] = {-2.0 * inv_K * (dp.real() * cr - dp.imag() * ci), 2.0 * pi * inv_K * (de.real() * cr - de.imag() * ci)};
-    }
-  }
-};
 
 }  // namespace
 
@@ -361,6 +428,14 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
     }
   }
   n_lid_ = static_cast<Index>(panel_end_.size()) - n_body_;
+  for (std::size_t j = 0; j < panel_end_.size(); ++j) {
+    const bool continues = j > 0 && panel_end_[j][0] == panel_end_[j - 1][0] + 1 &&
+                           panel_end_[j][1] == panel_end_[j - 1][1] + 1;
+    if (continues)
+      ++panel_runs_.back()[1];
+    else
+      panel_runs_.push_back({static_cast<int>(j), 1});
+  }
   for (const auto& pe : panel_end_) {
     const Point2 a = ends_[static_cast<std::size_t>(pe[0])], b = ends_[static_cast<std::size_t>(pe[1])];
     const double L = (b - a).norm();
@@ -742,7 +817,7 @@ struct RemainderPotential {
 RemainderPotential add_remainder(const CloseFitSection& sec, const CloseFitDepthTerms& depth,
                                  const FiniteDepthRemainder& rem, const DepthFactors& extra, int c, double K,
                                  const std::vector<double>& lid_weight, const std::vector<double>& length,
-                                 Eigen::MatrixXcd& A) {
+                                 SplitMatrix& A) {
   const Index N = sec.body_panels(), P = N + sec.lid_panels(), nl = P - N;
   const auto cc = static_cast<std::size_t>(c);
   const DepthFactors& F = depth.grid_factors;
@@ -758,11 +833,13 @@ RemainderPotential add_remainder(const CloseFitSection& sec, const CloseFitDepth
   const Eigen::MatrixXd weighted_panel = out.weights.asDiagonal() * F.panel[cc];
   Eigen::MatrixXd dn(N, P);
   dn.noalias() = F.dn[cc] * weighted_panel;
-  A.topRows(N).real() += dn;
+  A.re.topRows(N) += dn;
   const bool has_extra = all > G;
   if (has_extra) {
     const Eigen::MatrixXcd panel = extra.panel[cc].cast<cd>();
-    A.topRows(N) += (extra.dn[cc].cast<cd>() * wx.asDiagonal()) * panel;
+    const Eigen::MatrixXcd dn_extra = (extra.dn[cc].cast<cd>() * wx.asDiagonal()) * panel;
+    A.re.topRows(N) += dn_extra.real();
+    A.im.topRows(N) += dn_extra.imag();
     out.extra_rows = extra.value[cc].topRows(N).cast<cd>() * wx.asDiagonal();
     out.extra_panel = panel;
   }
@@ -778,7 +855,14 @@ RemainderPotential add_remainder(const CloseFitSection& sec, const CloseFitDepth
     if (has_extra) lid += (extra.value[cc].bottomRows(nl).cast<cd>() * wx.asDiagonal()) * extra.panel[cc].cast<cd>();
     lid += depth.lid_potential[cc].cast<cd>();
     lid.rowwise() += out.constant.cast<cd>();
-    for (Index i = 0; i < nl; ++i) A.row(N + i) += cd(0.0, -K * lid_weight[static_cast<std::size_t>(i)]) * lid.row(i);
+    for (Index i = 0; i < nl; ++i) {
+      const cd factor(0.0, -K * lid_weight[static_cast<std::size_t>(i)]);
+      for (Index j = 0; j < P; ++j) {
+        const cd term = factor * lid(i, j);
+        A.re(N + i, j) += term.real();
+        A.im(N + i, j) += term.imag();
+      }
+    }
   }
   return out;
 }
@@ -1045,20 +1129,23 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
   // A_s) or opposite (antisymmetric, A_a) strength; otherwise A_s is the one
   // matrix of the full contour. Started from the frequency-independent Rankine
   // part; the wave part is added.
-  Eigen::MatrixXcd A_s(P, P), A_a(mirrored ? P : 0, mirrored ? P : 0);
+  SplitMatrix A_s{Eigen::MatrixXd(P, P), Eigen::MatrixXd(P, P)}, A_a;
   // (In finite depth with the bottom image's Rankine part added.)
   const std::array<Eigen::MatrixXd, 2>& rankine_normal = finite ? depth->normal : sec.rankine_normal_;
   const std::array<Eigen::MatrixXd, 2>& rankine_potential = finite ? depth->potential : sec.rankine_potential_;
-  A_s.topRows(N) = rankine_normal[0].cast<cd>();
-  A_s.bottomRows(P - N).setZero();
+  A_s.re.topRows(N) = rankine_normal[0];
+  A_s.re.bottomRows(P - N).setZero();
+  A_s.im.setZero();
   Eigen::MatrixXcd pot_s = rankine_potential[0].cast<cd>(), pot_a;
   if (mirrored) {
-    A_a.topRows(N) = rankine_normal[1].cast<cd>();
-    A_a.bottomRows(P - N).setZero();
+    A_a.re.resize(P, P);
+    A_a.im.resize(P, P);
+    A_a.re.topRows(N) = rankine_normal[1];
+    A_a.re.bottomRows(P - N).setZero();
+    A_a.im.setZero();
     pot_a = rankine_potential[1].cast<cd>();
   }
   const std::size_t n_ends = sec.ends_.size();
-  std::array<std::vector<WaveEndpoint>, 2> ends{std::vector<WaveEndpoint>(n_ends), std::vector<WaveEndpoint>(n_ends)};
   // e^v = e^{K (z + i y)} e^{K (zeta - i eta)}: one complex exponential per point
   // instead of one per pair (both factors have modulus <= 1).
   // (Held as separate real and imaginary parts: copied as std::complex inside the
@@ -1067,12 +1154,30 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
   std::vector<double> end_factor_re(n_ends), end_factor_im(n_ends);
   // Both images' panel ends side by side: one batch of E1 series per field point.
   const std::size_t n_args = static_cast<std::size_t>(images) * n_ends;
-  std::vector<cd> v(n_args), exp_v(n_args), log_minus_v(n_args), h(n_args);
+  std::vector<cd> v(n_args), exp_v(n_args), log_minus_v(n_args), h(n_args), phi(n_args);
   for (std::size_t e = 0; e < n_ends; ++e) {
     const cd factor = std::exp(K * cd(sec.ends_[e].z(), -sec.ends_[e].y()));
     end_factor_re[e] = factor.real();
     end_factor_im[e] = factor.imag();
   }
+  // A body row's wave part (8 per panel, BodyRowWave), before it goes into the
+  // column-major matrices; the panels' tangents, parts apart.
+  std::vector<double> row(8 * static_cast<std::size_t>(P)), tangent_y(static_cast<std::size_t>(P)),
+      tangent_z(static_cast<std::size_t>(P));
+  for (Index j = 0; j < P; ++j) {
+    tangent_y[static_cast<std::size_t>(j)] = sec.tangent_[static_cast<std::size_t>(j)].y();
+    tangent_z[static_cast<std::size_t>(j)] = sec.tangent_[static_cast<std::size_t>(j)].z();
+  }
+  const auto buffer = [&](int k) { return row.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(P); };
+  const auto parts = [&](const std::vector<cd>& x, int m) {
+    return reinterpret_cast<const double*>(x.data() + static_cast<std::size_t>(m) * n_ends);
+  };
+  const BodyRowWave row_wave_template{{parts(h, 0), parts(h, images - 1)},
+                                      {parts(exp_v, 0), parts(exp_v, images - 1)},
+                                      {parts(phi, 0), parts(phi, images - 1)},
+                                      tangent_y.data(), tangent_z.data(), 0.0, 0.0, inv_K,
+                                      buffer(0), buffer(1), buffer(2), buffer(3),
+                                      buffer(4), buffer(5), buffer(6), buffer(7)};
   for (Index f = 0; f < P; ++f) {
     const Point2& p = sec.mid_[static_cast<std::size_t>(f)];
     const Point2& n = sec.normal_[static_cast<std::size_t>(f)];
@@ -1097,47 +1202,64 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
       }
     }
     continued_scaled_exponential_integral_e1(v, exp_v, log_minus_v, h);
-    for (int m = 0; m < images; ++m) {
-      const std::size_t base = static_cast<std::size_t>(m) * n_ends;
-      WaveEndpoint* out = ends[static_cast<std::size_t>(m)].data();
-      for (std::size_t e = 0; e < n_ends; ++e) {
-        // Phi = H + ln(-v) (green_function.hpp); v = 0 (a field point on a panel
-        // end of the waterplane) never occurs for midpoints, but is taken care of.
-        const std::size_t i = base + e;
-        out[e] = v[i] == cd(0.0, 0.0) ? wave_endpoint(v[i], exp_v[i]) : WaveEndpoint{h[i] + log_minus_v[i], h[i], exp_v[i]};
-      }
+    // Phi = H + ln(-v) (green_function.hpp); v = 0 (a field point on a panel end
+    // of the waterplane) never occurs for midpoints, but is taken care of.
+    for (std::size_t i = 0; i < n_args; ++i) phi[i] = h[i] + log_minus_v[i];
+    for (std::size_t i = 0; i < n_args; ++i) {
+      if (v[i] != cd(0.0, 0.0)) continue;
+      const WaveEndpoint end = wave_endpoint(v[i], exp_v[i]);
+      h[i] = end.h;
+      exp_v[i] = end.exp_v;
+      phi[i] = end.phi;
     }
+    if (body) {
+      BodyRowWave row_wave = row_wave_template;
+      row_wave.normal_y = n.y();
+      row_wave.normal_z = n.z();
+      for (const std::array<int, 2>& run : sec.panel_runs_) {
+        const auto j0 = static_cast<std::size_t>(run[0]);
+        const auto& pe = sec.panel_end_[j0];
+        const auto a = static_cast<std::size_t>(pe[0]), b = static_cast<std::size_t>(pe[1]);
+        const auto count = static_cast<std::size_t>(run[1]);
+        if (mirrored)
+          body_row_wave_mirrored(row_wave, j0, a, b, count);
+        else
+          body_row_wave_full(row_wave, j0, a, b, count);
+      }
+      for (Index j = 0; j < P; ++j) {
+        A_s.re(f, j) += row_wave.dn_s_re[j];
+        A_s.im(f, j) += row_wave.dn_s_im[j];
+        pot_s(f, j) += cd(row_wave.value_s_re[j], row_wave.value_s_im[j]);
+      }
+      if (mirrored) {
+        for (Index j = 0; j < P; ++j) {
+          A_a.re(f, j) += row_wave.dn_a_re[j];
+          A_a.im(f, j) += row_wave.dn_a_im[j];
+          pot_a(f, j) += cd(row_wave.value_a_re[j], row_wave.value_a_im[j]);
+        }
+      }
+      continue;
+    }
+    // (d/dz - K (1 + i w)) phi = 0. Body sources satisfy the free-surface
+    // condition there exactly (and have no Rankine part on z = 0), so only
+    // -i K w G is left of them; lid sources add their own jump.
     for (Index j = 0; j < P; ++j) {
       const auto& pe = sec.panel_end_[static_cast<std::size_t>(j)];
       const auto ia = static_cast<std::size_t>(pe[0]), ib = static_cast<std::size_t>(pe[1]);
-      if (body) {
-        const Point2& t = sec.tangent_[static_cast<std::size_t>(j)];
-        if (mirrored) {
-          BodyWaveTerms<2> w2(ends, ia, ib, t, n, inv_K);
-          A_s(f, j) += w2.dn[0] + w2.dn[1];
-          A_a(f, j) += w2.dn[0] - w2.dn[1];
-          pot_s(f, j) += w2.value[0] + w2.value[1];
-          pot_a(f, j) += w2.value[0] - w2.value[1];
-        } else {
-          BodyWaveTerms<1> w1(ends, ia, ib, t, n, inv_K);
-          A_s(f, j) += w1.dn[0];
-          pot_s(f, j) += w1.value[0];
-        }
-      } else {
-        // (d/dz - K (1 + i w)) phi = 0. Body sources satisfy the free-surface
-        // condition there exactly (and have no Rankine part on z = 0), so only
-        // -i K w G is left of them; lid sources add their own jump.
-        cd lid[2];
-        for (std::size_t m = 0; m < static_cast<std::size_t>(images); ++m) {
-          const GreenValue g = wave_panel_integral(ends[m][ia], ends[m][ib], sec.tangent_[static_cast<std::size_t>(j)], K);
-          lid[m] = j < N ? cd(0.0, -K * w) * g.value : g.d_dz - cd(K, K * w) * g.value;
-        }
-        if (mirrored) {
-          A_s(f, j) += lid[0] + lid[1];
-          A_a(f, j) += lid[0] - lid[1];
-        } else {
-          A_s(f, j) += lid[0];
-        }
+      cd lid[2];
+      for (std::size_t m = 0; m < static_cast<std::size_t>(images); ++m) {
+        const std::size_t a = m * n_ends + ia, b = m * n_ends + ib;
+        const GreenValue g = wave_panel_integral(WaveEndpoint{phi[a], h[a], exp_v[a]}, WaveEndpoint{phi[b], h[b], exp_v[b]},
+                                                 sec.tangent_[static_cast<std::size_t>(j)], K);
+        lid[m] = j < N ? cd(0.0, -K * w) * g.value : g.d_dz - cd(K, K * w) * g.value;
+      }
+      const cd sym = mirrored ? lid[0] + lid[1] : lid[0];
+      A_s.re(f, j) += sym.real();
+      A_s.im(f, j) += sym.imag();
+      if (mirrored) {
+        const cd anti = lid[0] - lid[1];
+        A_a.re(f, j) += anti.real();
+        A_a.im(f, j) += anti.imag();
       }
     }
   }
@@ -1162,17 +1284,29 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
   Eigen::MatrixXcd sigma = Eigen::MatrixXcd::Zero(P, 3);
   auto sol = std::unique_ptr<CloseFitSolution>(new CloseFitSolution());
   sol->potential_.resize(N, 3);
+  // The right-hand sides (the modes' normal velocities), parts apart; the
+  // solutions in their place.
+  auto normal_velocities = [&](std::initializer_list<Index> modes) {
+    std::array<Eigen::MatrixXd, 2> rhs{Eigen::MatrixXd::Zero(P, static_cast<Index>(modes.size())),
+                                       Eigen::MatrixXd::Zero(P, static_cast<Index>(modes.size()))};
+    Index c = 0;
+    for (Index mode : modes) rhs[0].col(c++).head(N) = sec.mode_normal_.col(mode);
+    return rhs;
+  };
+  auto strengths = [&](const std::array<Eigen::MatrixXd, 2>& x, Index c) {
+    Eigen::VectorXcd out(P);
+    out.real() = x[0].col(c);
+    out.imag() = x[1].col(c);
+    return out;
+  };
   if (mirrored) {
-    Eigen::VectorXcd rhs_s = Eigen::VectorXcd::Zero(P);
-    rhs_s.head(N) = sec.mode_normal_.col(1).cast<cd>();
-    Eigen::MatrixXcd rhs_a = Eigen::MatrixXcd::Zero(P, 2);
-    rhs_a.col(0).head(N) = sec.mode_normal_.col(0).cast<cd>();
-    rhs_a.col(1).head(N) = sec.mode_normal_.col(2).cast<cd>();
-    solve_in_place(A_s, rhs_s);
-    solve_in_place(A_a, rhs_a);
-    sigma.col(0) = rhs_a.col(0);
-    sigma.col(1) = rhs_s;
-    sigma.col(2) = rhs_a.col(1);
+    std::array<Eigen::MatrixXd, 2> rhs_s = normal_velocities({section_mode::heave});
+    std::array<Eigen::MatrixXd, 2> rhs_a = normal_velocities({section_mode::sway, section_mode::roll});
+    solve_in_place(A_s, rhs_s[0], rhs_s[1]);
+    solve_in_place(A_a, rhs_a[0], rhs_a[1]);
+    sigma.col(section_mode::sway) = strengths(rhs_a, 0);
+    sigma.col(section_mode::heave) = strengths(rhs_s, 0);
+    sigma.col(section_mode::roll) = strengths(rhs_a, 1);
     sol->potential_.col(0) = pot_a * sigma.col(0);
     sol->potential_.col(1) = pot_s * sigma.col(1);
     sol->potential_.col(2) = pot_a * sigma.col(2);
@@ -1182,8 +1316,9 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
       sol->potential_.col(2) += remainder_potential[1](sigma.col(2));
     }
   } else {
-    sigma.topRows(N) = sec.mode_normal_.cast<cd>();
-    solve_in_place(A_s, sigma);
+    std::array<Eigen::MatrixXd, 2> rhs = normal_velocities({section_mode::sway, section_mode::heave, section_mode::roll});
+    solve_in_place(A_s, rhs[0], rhs[1]);
+    for (Index k = 0; k < 3; ++k) sigma.col(k) = strengths(rhs, k);
     sol->potential_ = pot_s * sigma;
     if (finite) {
       for (Index k = 0; k < 3; ++k) sol->potential_.col(k) += remainder_potential[0](sigma.col(k));

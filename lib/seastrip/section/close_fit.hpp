@@ -165,6 +165,10 @@ class CloseFitSection {
   std::vector<Point2> nodes_;             // body panel ends
   std::vector<Point2> ends_;              // all panel ends: body nodes, then lid nodes (but the shared one)
   std::vector<std::array<int, 2>> panel_end_;  // per panel (body then lid): indices into ends_
+  // The panels in runs whose ends advance together (panel j + 1 ends at the ends
+  // of panel j plus one: a piece's consecutive panels), as (first panel, count):
+  // the solver's loops over a row run over contiguous end values.
+  std::vector<std::array<int, 2>> panel_runs_;
   std::vector<Point2> mid_, tangent_, normal_;  // per panel
   std::vector<double> length_;
   Eigen::MatrixX3d mode_normal_;          // body panels x (n2, n3, n4)

@@ -11,7 +11,7 @@
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(__SANITIZE_ADDRESS__)
-#define SEASTRIP_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#define SEASTRIP_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define SEASTRIP_VECTOR_CLONES
 #endif
