@@ -1152,13 +1152,49 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
   // loop below, GCC went through a stack slot, two 8-byte stores read back by one
   // 16-byte load, which stalls the store forwarding: a tenth of the solve.)
   std::vector<double> end_factor_re(n_ends), end_factor_im(n_ends);
-  // Both images' panel ends side by side: one batch of E1 series per field point.
-  const std::size_t n_args = static_cast<std::size_t>(images) * n_ends;
-  std::vector<cd> v(n_args), exp_v(n_args), log_minus_v(n_args), h(n_args), phi(n_args);
+  // Per field point f, both images' panel ends side by side, at f * per_row; all
+  // of them in one batch (which sorts them by the work each needs).
+  const std::size_t per_row = static_cast<std::size_t>(images) * n_ends;
+  const std::size_t n_args = static_cast<std::size_t>(P) * per_row;
+  // (Per thread and kept from solve to solve: zeroing 5 x 16 bytes per argument
+  // afresh cost 3% of a solve.)
+  thread_local std::vector<cd> v, exp_v, log_minus_v, h, phi;
+  for (std::vector<cd>* x : {&v, &exp_v, &log_minus_v, &h, &phi}) x->resize(n_args);
   for (std::size_t e = 0; e < n_ends; ++e) {
     const cd factor = std::exp(K * cd(sec.ends_[e].z(), -sec.ends_[e].y()));
     end_factor_re[e] = factor.real();
     end_factor_im[e] = factor.imag();
+  }
+  for (Index f = 0; f < P; ++f) {
+    const Point2& p = sec.mid_[static_cast<std::size_t>(f)];
+    // (log_minus_w_ holds both images of f one after the other, as v does.)
+    const std::size_t row_base = static_cast<std::size_t>(f) * per_row;
+    const cd* log_minus_w = sec.log_minus_w_.data() + row_base;
+    for (int m = 0; m < images; ++m) {
+      const Point2 pm = m == 0 ? p : mirror(p);
+      const cd field_factor = std::exp(K * cd(pm.z(), pm.y()));
+      const double fr = field_factor.real(), fi = field_factor.imag();
+      const std::size_t base = static_cast<std::size_t>(m) * n_ends;
+      for (std::size_t e = 0; e < n_ends; ++e) {
+        const Point2& q = sec.ends_[e];
+        v[row_base + base + e] = K * cd(pm.z() + q.z(), pm.y() - q.y()) + 0.0;  // -0 -> +0, see green_function.cpp
+        // field_factor * end factor, without the __muldc3 branch
+        const double ar = end_factor_re[e], ai = end_factor_im[e];
+        exp_v[row_base + base + e] = {fr * ar - fi * ai, fr * ai + fi * ar};
+        log_minus_v[row_base + base + e] = {log_K + log_minus_w[base + e].real(), log_minus_w[base + e].imag()};
+      }
+    }
+  }
+  continued_scaled_exponential_integral_e1(v, exp_v, log_minus_v, h);
+  // Phi = H + ln(-v) (green_function.hpp); v = 0 (a field point on a panel end of
+  // the waterplane) never occurs for midpoints, but is taken care of.
+  for (std::size_t i = 0; i < n_args; ++i) phi[i] = h[i] + log_minus_v[i];
+  for (std::size_t i = 0; i < n_args; ++i) {
+    if (v[i] != cd(0.0, 0.0)) continue;
+    const WaveEndpoint end = wave_endpoint(v[i], exp_v[i]);
+    h[i] = end.h;
+    exp_v[i] = end.exp_v;
+    phi[i] = end.phi;
   }
   // A body row's wave part (8 per panel, BodyRowWave), before it goes into the
   // column-major matrices; the panels' tangents, parts apart.
@@ -1169,51 +1205,26 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
     tangent_z[static_cast<std::size_t>(j)] = sec.tangent_[static_cast<std::size_t>(j)].z();
   }
   const auto buffer = [&](int k) { return row.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(P); };
-  const auto parts = [&](const std::vector<cd>& x, int m) {
-    return reinterpret_cast<const double*>(x.data() + static_cast<std::size_t>(m) * n_ends);
+  const auto parts = [&](const std::vector<cd>& x, Index f, int m) {
+    return reinterpret_cast<const double*>(x.data() + static_cast<std::size_t>(f) * per_row +
+                                           static_cast<std::size_t>(m) * n_ends);
   };
-  const BodyRowWave row_wave_template{{parts(h, 0), parts(h, images - 1)},
-                                      {parts(exp_v, 0), parts(exp_v, images - 1)},
-                                      {parts(phi, 0), parts(phi, images - 1)},
+  const BodyRowWave row_wave_template{{nullptr, nullptr}, {nullptr, nullptr}, {nullptr, nullptr},
                                       tangent_y.data(), tangent_z.data(), 0.0, 0.0, inv_K,
                                       buffer(0), buffer(1), buffer(2), buffer(3),
                                       buffer(4), buffer(5), buffer(6), buffer(7)};
   for (Index f = 0; f < P; ++f) {
-    const Point2& p = sec.mid_[static_cast<std::size_t>(f)];
     const Point2& n = sec.normal_[static_cast<std::size_t>(f)];
     const bool body = f < N;
     const double w = body ? 0.0 : sec.lid_weight_[static_cast<std::size_t>(f - N)];
-    // Both images of the field point first (the mirror panel of j at p is panel j
-    // at the mirrored point), then one pass over the panels for both.
-    // (log_minus_w_ holds both images of f one after the other, as v does.)
-    const cd* log_minus_w = sec.log_minus_w_.data() + static_cast<std::size_t>(images * f) * n_ends;
-    for (int m = 0; m < images; ++m) {
-      const Point2 pm = m == 0 ? p : mirror(p);
-      const cd field_factor = std::exp(K * cd(pm.z(), pm.y()));
-      const double fr = field_factor.real(), fi = field_factor.imag();
-      const std::size_t base = static_cast<std::size_t>(m) * n_ends;
-      for (std::size_t e = 0; e < n_ends; ++e) {
-        const Point2& q = sec.ends_[e];
-        v[base + e] = K * cd(pm.z() + q.z(), pm.y() - q.y()) + 0.0;  // -0 -> +0, see green_function.cpp
-        // field_factor * end factor, without the __muldc3 branch
-        const double ar = end_factor_re[e], ai = end_factor_im[e];
-        exp_v[base + e] = {fr * ar - fi * ai, fr * ai + fi * ar};
-        log_minus_v[base + e] = {log_K + log_minus_w[base + e].real(), log_minus_w[base + e].imag()};
-      }
-    }
-    continued_scaled_exponential_integral_e1(v, exp_v, log_minus_v, h);
-    // Phi = H + ln(-v) (green_function.hpp); v = 0 (a field point on a panel end
-    // of the waterplane) never occurs for midpoints, but is taken care of.
-    for (std::size_t i = 0; i < n_args; ++i) phi[i] = h[i] + log_minus_v[i];
-    for (std::size_t i = 0; i < n_args; ++i) {
-      if (v[i] != cd(0.0, 0.0)) continue;
-      const WaveEndpoint end = wave_endpoint(v[i], exp_v[i]);
-      h[i] = end.h;
-      exp_v[i] = end.exp_v;
-      phi[i] = end.phi;
-    }
     if (body) {
       BodyRowWave row_wave = row_wave_template;
+      for (int m = 0; m < 2; ++m) {
+        const int image = std::min(m, images - 1);
+        row_wave.h[m] = parts(h, f, image);
+        row_wave.exp_v[m] = parts(exp_v, f, image);
+        row_wave.phi[m] = parts(phi, f, image);
+      }
       row_wave.normal_y = n.y();
       row_wave.normal_z = n.z();
       for (const std::array<int, 2>& run : sec.panel_runs_) {
@@ -1248,7 +1259,8 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
       const auto ia = static_cast<std::size_t>(pe[0]), ib = static_cast<std::size_t>(pe[1]);
       cd lid[2];
       for (std::size_t m = 0; m < static_cast<std::size_t>(images); ++m) {
-        const std::size_t a = m * n_ends + ia, b = m * n_ends + ib;
+        const std::size_t a = static_cast<std::size_t>(f) * per_row + m * n_ends + ia;
+        const std::size_t b = static_cast<std::size_t>(f) * per_row + m * n_ends + ib;
         const GreenValue g = wave_panel_integral(WaveEndpoint{phi[a], h[a], exp_v[a]}, WaveEndpoint{phi[b], h[b], exp_v[b]},
                                                  sec.tangent_[static_cast<std::size_t>(j)], K);
         lid[m] = j < N ? cd(0.0, -K * w) * g.value : g.d_dz - cd(K, K * w) * g.value;

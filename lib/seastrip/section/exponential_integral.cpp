@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <cstdint>
 #include <vector>
 
 #include "seastrip/section/vector_clones.hpp"
@@ -73,13 +74,15 @@ cd e1_series_sum(cd z) {
 // four real operations a term instead of the dozen of the term-by-term sum. Its
 // rounding, checked against 40-digit values (mpmath) over the series region with
 // |z| <= 12, stays below 1e-14 relative to gamma + ln(-z) + the sum. The
-// degree comes a priori from |z| (series_degree); the lanes are independent, which
+// degree comes a priori from |z| (degree_table); the lanes are independent, which
 // hides the latency of the recurrence and lets it vectorise.
-// Sixteen lanes: four AVX2 quadruples (eight SSE2 pairs) of independent chains
-// cover the multiply-add latency; the close-fit solver hands over both images of
-// a field point at once (2 x 37 points at 32 panels), so few lanes idle. Measured
-// at 32 panels (bench_closefit): 8 lanes 14% and 32 lanes 1% slower.
-constexpr std::size_t lanes = 16;
+// 32 lanes: four AVX-512 octuples (eight AVX2 quadruples) of independent chains
+// cover the multiply-add latency (a step is two dependent multiply-adds); the
+// batch sorts its points by degree, so that the lanes of a group need about the
+// same number of terms, and the close-fit solver hands over all the points of a
+// frequency at once, so few lanes idle. Measured at 32 panels (bench_closefit):
+// SEE docs/performance.md#bench_closefit.
+constexpr std::size_t lanes = 32;
 // Beyond |z| ~ 12 on the cut the recurrence's rounding grows past that of the
 // term-by-term sum (1.5e-13 at |z| = 50 against 2e-14), so it serves |z| <= 12 only
 // (the whole series region of a close-fit section up to K T ~ 6); the point
@@ -94,14 +97,21 @@ constexpr auto series_coefficients = [] {
   }
   return c;
 }();
-// Degree N for |z| <= (i + 1) / 8: the first N with |z|^N / (N N!) <= 2^-55 min(1, |z|),
+// Degree N for |z|^2 < (i + 1) / 8: the first N with |z|^N / (N N!) <= 2^-55 min(1, |z|),
 // i.e. the first neglected term below a quarter ulp of the sum (~ -z for small z).
-constexpr double degree_bins_per_unit = 8.0;
-constexpr std::size_t degree_bins = 100;  // |z| <= 12.5, beyond goertzel_radius
+// Indexed by |z|^2, which the batch has, so that it needs no square root to
+// classify a point.
+constexpr double degree_bins_per_unit_squared = 8.0;
+constexpr std::size_t degree_bins = 1153;  // |z|^2 < 144.125, beyond goertzel_radius^2
+constexpr double constexpr_sqrt(double x) {  // Newton's iteration, for the table below
+  double y = x > 1.0 ? x : 1.0;
+  for (int k = 0; k < 100; ++k) y = 0.5 * (y + x / y);
+  return y;
+}
 constexpr auto degree_table = [] {
-  std::array<int, degree_bins> table{};
+  std::array<std::uint8_t, degree_bins> table{};
   for (std::size_t i = 0; i < degree_bins; ++i) {
-    const double a = static_cast<double>(i + 1) / degree_bins_per_unit;
+    const double a = constexpr_sqrt(static_cast<double>(i + 1) / degree_bins_per_unit_squared);
     const double tol = 0x1p-55 * (a < 1.0 ? a : 1.0);
     double power_over_factorial = 1.0;  // a^N / N!
     int N = 1;
@@ -109,24 +119,19 @@ constexpr auto degree_table = [] {
       power_over_factorial *= a / N;
       if (power_over_factorial / N <= tol) break;
     }
-    table[i] = N;
+    table[i] = static_cast<std::uint8_t>(N);
   }
   return table;
 }();
-int series_degree(double modulus) {
-  const auto bin = static_cast<std::size_t>(modulus * degree_bins_per_unit);
-  return bin < degree_bins ? degree_table[bin] : max_series_terms;
-}
 
-SEASTRIP_VECTOR_CLONES void e1_series_sums(const cd* z, cd* sum, std::size_t count) {
+// (degree: at least the degree_table entry of every point's |z|.)
+SEASTRIP_VECTOR_CLONES void e1_series_sums(const cd* z, cd* sum, std::size_t count, int degree) {
   double r[lanes], s[lanes], b1[lanes], b2[lanes];
-  int degree = 1;
   for (std::size_t l = 0; l < lanes; ++l) {
     // Idle lanes get z = 0 and a zero sum.
     const cd zl = l < count ? z[l] : cd(0.0, 0.0);
     r[l] = 2.0 * zl.real();
     s[l] = -std::norm(zl);
-    if (l < count) degree = std::max(degree, series_degree(std::sqrt(-s[l])));
   }
   for (std::size_t l = 0; l < lanes; ++l) b1[l] = series_coefficients[static_cast<std::size_t>(degree)], b2[l] = 0.0;
   // Two steps at a time with b1 and b2 trading roles, so that the recurrence
@@ -397,10 +402,6 @@ const TileGrid& coarse_grid() {
   return grid;
 }
 
-bool tabulated(cd z) {
-  const double m = std::norm(z);
-  return z.real() <= 0.0 && m >= table_min_modulus * table_min_modulus && m < coarse_to * coarse_to;
-}
 
 // H at up to `table_lanes` tabulated points side by side (independent Horner
 // chains hide each other's latency), from z, e^z and u = ln(-z).
@@ -442,64 +443,96 @@ void tabulated_h(const cd* z, const cd* exp_z, const cd* u, cd* h, std::size_t c
 
 }  // namespace
 
+namespace {
+
+// The batch's paths, as the sort key of a point: the short series by its
+// degree_table bin (|z|^2 in steps of 1/8), then the tables, the longer series and
+// the point function.
+constexpr int path_table = static_cast<int>(degree_bins), path_long = path_table + 1, path_point = path_table + 2;
+constexpr int path_count = path_point + 1;
+
+// (Written as selects between doubles, the one form of it GCC 12 vectorises: the
+// series test |z| + Re z <= 4.5 of use_series as |z|^2 <= (4.5 - Re z)^2, no
+// square root.)
+SEASTRIP_VECTOR_CLONES void classify(const double* __restrict z_parts, std::int32_t* __restrict path, std::size_t count) {
+  constexpr double table_from = table_min_modulus * table_min_modulus, table_to = coarse_to * coarse_to;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double re = z_parts[2 * i], im = z_parts[2 * i + 1];
+    const double m = re * re + im * im;
+    const double room = 4.5 - re;
+    const double series_bound = room >= 0.0 ? room * room : -1.0;
+    // Short series by bin, or the longer series, or none.
+    const double series = m <= series_bound ? (m <= goertzel_radius * goertzel_radius ? m * degree_bins_per_unit_squared
+                                                                                       : path_long)
+                                            : path_point;
+    const double longer = m <= asymptotic_radius * asymptotic_radius ? series : path_point;
+    const double table = (re <= 0.0 ? m : 0.0) >= table_from ? path_table : longer;
+    const double key = series < path_table ? series : m < table_to ? table : longer;
+    path[i] = static_cast<std::int32_t>(key);
+  }
+}
+
+}  // namespace
+
 void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<const cd> exp_z,
                                               std::span<const cd> log_minus_z, std::span<cd> h) {
-  // Series points with |z| <= goertzel_radius are gathered in groups of `lanes`;
-  // the others (longer series, continued fraction, asymptotic, z = 0) go one by one.
-  std::size_t index[lanes], long_index[long_lanes];
-  cd group[lanes], sum[lanes], long_group[long_lanes], long_sum[long_lanes];
-  std::size_t filled = 0, long_filled = 0;
-  // The longer series (goertzel_radius < |z| <= asymptotic_radius) in groups of
-  // long_lanes, each value as the point function gives it.
-  auto flush_long = [&] {
-    e1_series_sums_long(long_group, long_sum, long_filled);
-    for (std::size_t l = 0; l < long_filled; ++l) {
-      const std::size_t i = long_index[l];
-      h[i] = -exp_z[i] * (euler_gamma + log_minus_z[i] + long_sum[l]);
-    }
-    long_filled = 0;
-  };
-  auto flush = [&] {
-    e1_series_sums(group, sum, filled);
-    for (std::size_t l = 0; l < filled; ++l) {
-      const std::size_t i = index[l];
+  // The points sorted by path (a counting sort): the short series in groups of
+  // `lanes` of about equal degree, the tables and the longer series in groups of
+  // their own lanes, the rest one by one.
+  const std::size_t n = z.size();
+  thread_local std::vector<std::int32_t> path;
+  thread_local std::vector<std::uint32_t> order;
+  path.resize(n);
+  order.resize(n);
+  classify(reinterpret_cast<const double*>(z.data()), path.data(), n);
+  std::array<std::uint32_t, path_count + 1> first{};
+  for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(path[i]) + 1];
+  for (int k = 0; k < path_count; ++k) first[static_cast<std::size_t>(k + 1)] += first[static_cast<std::size_t>(k)];
+  {
+    std::array<std::uint32_t, path_count> next{};
+    std::copy(first.begin(), first.end() - 1, next.begin());
+    for (std::size_t i = 0; i < n; ++i) order[next[static_cast<std::size_t>(path[i])]++] = static_cast<std::uint32_t>(i);
+  }
+  const std::size_t series_end = first[path_table], table_end = first[path_long], long_end = first[path_point];
+  // The short series: each group's degree is its last (largest) point's.
+  cd group[lanes], sum[lanes];
+  for (std::size_t g = 0; g < series_end; g += lanes) {
+    const std::size_t count = std::min(lanes, series_end - g);
+    for (std::size_t l = 0; l < count; ++l) group[l] = z[order[g + l]];
+    e1_series_sums(group, sum, count, degree_table[static_cast<std::size_t>(path[order[g + count - 1]])]);
+    for (std::size_t l = 0; l < count; ++l) {
+      const std::size_t i = order[g + l];
       const cd a = exp_z[i], b = euler_gamma + log_minus_z[i] + sum[l];
       h[i] = {a.imag() * b.imag() - a.real() * b.real(), -(a.real() * b.imag() + a.imag() * b.real())};  // -a b
     }
-    filled = 0;
-  };
-  // Tabulated points (|z| >= 4.5 but for the short series) in groups of table_lanes.
-  std::size_t table_index[table_lanes];
+  }
+  // Tabulated points (|z| >= 4.5 but for the short series).
   cd table_z[table_lanes], table_exp[table_lanes], table_u[table_lanes], table_h[table_lanes];
-  std::size_t table_filled = 0;
-  auto flush_table = [&] {
-    tabulated_h(table_z, table_exp, table_u, table_h, table_filled);
-    for (std::size_t l = 0; l < table_filled; ++l) h[table_index[l]] = table_h[l];
-    table_filled = 0;
-  };
-  for (std::size_t i = 0; i < z.size(); ++i) {
-    const bool short_series = use_series(z[i]) && std::norm(z[i]) <= goertzel_radius * goertzel_radius;
-    if (!short_series && tabulated(z[i])) {
-      table_index[table_filled] = i;
-      table_z[table_filled] = z[i];
-      table_exp[table_filled] = exp_z[i];
-      table_u[table_filled] = log_minus_z[i];
-      if (++table_filled == table_lanes) flush_table();
-    } else if (short_series) {
-      index[filled] = i;
-      group[filled] = z[i];
-      if (++filled == lanes) flush();
-    } else if (use_series(z[i]) && std::norm(z[i]) <= asymptotic_radius * asymptotic_radius) {
-      long_index[long_filled] = i;
-      long_group[long_filled] = z[i];
-      if (++long_filled == long_lanes) flush_long();
-    } else {
-      h[i] = continued_scaled_exponential_integral_e1(z[i], exp_z[i], log_minus_z[i]);
+  for (std::size_t g = series_end; g < table_end; g += table_lanes) {
+    const std::size_t count = std::min(table_lanes, table_end - g);
+    for (std::size_t l = 0; l < count; ++l) {
+      const std::size_t i = order[g + l];
+      table_z[l] = z[i], table_exp[l] = exp_z[i], table_u[l] = log_minus_z[i];
+    }
+    tabulated_h(table_z, table_exp, table_u, table_h, count);
+    for (std::size_t l = 0; l < count; ++l) h[order[g + l]] = table_h[l];
+  }
+  // The longer series (goertzel_radius < |z| <= asymptotic_radius), each value as
+  // the point function gives it.
+  cd long_group[long_lanes], long_sum[long_lanes];
+  for (std::size_t g = table_end; g < long_end; g += long_lanes) {
+    const std::size_t count = std::min(long_lanes, long_end - g);
+    for (std::size_t l = 0; l < count; ++l) long_group[l] = z[order[g + l]];
+    e1_series_sums_long(long_group, long_sum, count);
+    for (std::size_t l = 0; l < count; ++l) {
+      const std::size_t i = order[g + l];
+      h[i] = -exp_z[i] * (euler_gamma + log_minus_z[i] + long_sum[l]);
     }
   }
-  if (filled > 0) flush();
-  if (long_filled > 0) flush_long();
-  if (table_filled > 0) flush_table();
+  for (std::size_t g = long_end; g < n; ++g) {
+    const std::size_t i = order[g];
+    h[i] = continued_scaled_exponential_integral_e1(z[i], exp_z[i], log_minus_z[i]);
+  }
 }
 
 }  // namespace seastrip
