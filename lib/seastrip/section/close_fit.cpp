@@ -273,6 +273,40 @@ template <int Images>
     }
   }
 }
+// The wave term's arguments at a field point p (or its mirror) and every panel
+// end q: v = K ((z + zeta) + i (y - eta)), e^v as the product of the point's and
+// the end's factors e^{K (z + i y)} e^{K (zeta - i eta)} (both of modulus <= 1;
+// one complex exponential per point instead of one per pair), and
+// ln(-v) = ln K + ln(-w) from the geometry's ln(-w).
+struct WaveArguments {
+  Point2 p;
+  cd field_factor;
+  double K, log_K;
+};
+SEASTRIP_VECTOR_CLONES void wave_arguments(const WaveArguments& args, const double* __restrict end_y,
+                                           const double* __restrict end_z, const double* __restrict factor_re,
+                                           const double* __restrict factor_im, const cd* __restrict log_minus_w,
+                                           std::size_t count, cd* __restrict v, cd* __restrict exp_v,
+                                           cd* __restrict log_minus_v) {
+  const double py = args.p.y(), pz = args.p.z(), K = args.K, log_K = args.log_K;
+  const double fr = args.field_factor.real(), fi = args.field_factor.imag();
+  const double* __restrict lw = reinterpret_cast<const double*>(log_minus_w);
+  double* __restrict v_parts = reinterpret_cast<double*>(v);
+  double* __restrict exp_parts = reinterpret_cast<double*>(exp_v);
+  double* __restrict log_parts = reinterpret_cast<double*>(log_minus_v);
+#pragma GCC ivdep
+  for (std::size_t e = 0; e < count; ++e) {
+    // (+ 0.0: a real part -0 -> +0, see green_function.cpp)
+    v_parts[2 * e] = K * (pz + end_z[e]) + 0.0;
+    v_parts[2 * e + 1] = K * (py - end_y[e]);
+    // (the product of the factors without the __muldc3 branch)
+    exp_parts[2 * e] = fr * factor_re[e] - fi * factor_im[e];
+    exp_parts[2 * e + 1] = fr * factor_im[e] + fi * factor_re[e];
+    log_parts[2 * e] = log_K + lw[2 * e];
+    log_parts[2 * e + 1] = lw[2 * e + 1];
+  }
+}
+
 // Compiled for the vector extensions (the loop over the panels vectorises).
 SEASTRIP_VECTOR_CLONES void body_row_wave_mirrored(const BodyRowWave& w, std::size_t j0, std::size_t a, std::size_t b,
                                                    std::size_t count) {
@@ -1146,11 +1180,10 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
     pot_a = rankine_potential[1].cast<cd>();
   }
   const std::size_t n_ends = sec.ends_.size();
-  // e^v = e^{K (z + i y)} e^{K (zeta - i eta)}: one complex exponential per point
-  // instead of one per pair (both factors have modulus <= 1).
-  // (Held as separate real and imaginary parts: copied as std::complex inside the
-  // loop below, GCC went through a stack slot, two 8-byte stores read back by one
-  // 16-byte load, which stalls the store forwarding: a tenth of the solve.)
+  // The panel ends' factors of e^v (wave_arguments) and coordinates, parts apart.
+  // (As std::complex copied inside the loop, GCC went through a stack slot, two
+  // 8-byte stores read back by one 16-byte load, which stalls the store
+  // forwarding: a tenth of the solve.)
   std::vector<double> end_factor_re(n_ends), end_factor_im(n_ends);
   // Per field point f, both images' panel ends side by side, at f * per_row; all
   // of them in one batch (which sorts them by the work each needs).
@@ -1160,10 +1193,13 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
   // afresh cost 3% of a solve.)
   thread_local std::vector<cd> v, exp_v, log_minus_v, h, phi;
   for (std::vector<cd>* x : {&v, &exp_v, &log_minus_v, &h, &phi}) x->resize(n_args);
+  std::vector<double> end_y(n_ends), end_z(n_ends);
   for (std::size_t e = 0; e < n_ends; ++e) {
     const cd factor = std::exp(K * cd(sec.ends_[e].z(), -sec.ends_[e].y()));
     end_factor_re[e] = factor.real();
     end_factor_im[e] = factor.imag();
+    end_y[e] = sec.ends_[e].y();
+    end_z[e] = sec.ends_[e].z();
   }
   for (Index f = 0; f < P; ++f) {
     const Point2& p = sec.mid_[static_cast<std::size_t>(f)];
@@ -1172,17 +1208,11 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
     const cd* log_minus_w = sec.log_minus_w_.data() + row_base;
     for (int m = 0; m < images; ++m) {
       const Point2 pm = m == 0 ? p : mirror(p);
-      const cd field_factor = std::exp(K * cd(pm.z(), pm.y()));
-      const double fr = field_factor.real(), fi = field_factor.imag();
-      const std::size_t base = static_cast<std::size_t>(m) * n_ends;
-      for (std::size_t e = 0; e < n_ends; ++e) {
-        const Point2& q = sec.ends_[e];
-        v[row_base + base + e] = K * cd(pm.z() + q.z(), pm.y() - q.y()) + 0.0;  // -0 -> +0, see green_function.cpp
-        // field_factor * end factor, without the __muldc3 branch
-        const double ar = end_factor_re[e], ai = end_factor_im[e];
-        exp_v[row_base + base + e] = {fr * ar - fi * ai, fr * ai + fi * ar};
-        log_minus_v[row_base + base + e] = {log_K + log_minus_w[base + e].real(), log_minus_w[base + e].imag()};
-      }
+      const std::size_t at = row_base + static_cast<std::size_t>(m) * n_ends;
+      const WaveArguments args{pm, std::exp(K * cd(pm.z(), pm.y())), K, log_K};
+      wave_arguments(args, end_y.data(), end_z.data(), end_factor_re.data(), end_factor_im.data(),
+                     log_minus_w + static_cast<std::size_t>(m) * n_ends, n_ends, v.data() + at, exp_v.data() + at,
+                     log_minus_v.data() + at);
     }
   }
   continued_scaled_exponential_integral_e1(v, exp_v, log_minus_v, h);

@@ -80,8 +80,8 @@ cd e1_series_sum(cd z) {
 // cover the multiply-add latency (a step is two dependent multiply-adds); the
 // batch sorts its points by degree, so that the lanes of a group need about the
 // same number of terms, and the close-fit solver hands over all the points of a
-// frequency at once, so few lanes idle. Measured at 32 panels (bench_closefit):
-// SEE docs/performance.md#bench_closefit.
+// frequency at once, so few lanes idle. Measured at 32 panels (bench_closefit,
+// sorted groups, AVX-512): 16 lanes 4% slower, 64 lanes no faster.
 constexpr std::size_t lanes = 32;
 // Beyond |z| ~ 12 on the cut the recurrence's rounding grows past that of the
 // term-by-term sum (1.5e-13 at |z| = 50 against 2e-14), so it serves |z| <= 12 only
