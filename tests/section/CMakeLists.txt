@@ -8,6 +8,8 @@ seastrip_test(test_closefit_lewis SOURCES test_closefit_lewis.cpp LINK seastrip_
 seastrip_test(test_lewis_form SOURCES test_lewis_form.cpp LINK seastrip_section VALIDATION)
 seastrip_test(test_lewis_radiation SOURCES test_lewis_radiation.cpp LINK seastrip_section VALIDATION)
 seastrip_test(test_lewis_wave_force SOURCES test_lewis_wave_force.cpp LINK seastrip_section VALIDATION)
+# The least squares against its earlier form (a regression reference, not validation).
+seastrip_test(test_lewis_least_squares SOURCES test_lewis_least_squares.cpp LINK seastrip_section)
 seastrip_test(test_half_circle SOURCES test_half_circle.cpp LINK seastrip_section)
 # Asymmetric contours (full solve), twin hulls, submerged loops.
 seastrip_test(test_closefit_multi SOURCES test_closefit_multi.cpp LINK seastrip_section)

@@ -141,39 +141,86 @@ WaveTerms wave_terms(double K, const Node& n) {
 // Least-squares fit of one symmetry class, min || C a + Psi_k p - b || over the
 // complex wave strength C and multipole strengths p, with the real stream-function
 // columns Psi (constant and multipoles), one complex wave column a and real
-// right-hand sides b. One unpivoted Householder QR of all of Psi serves every
+// right-hand sides b. One unpivoted Householder QR of Psi serves every
 // truncation k: Psi_k = Q_k R_k with R_k the leading block, so projecting out
 // Psi_k costs O(k) per vector and C = (P a)^H (P b) / |P a|^2, p = R_k^-1 Q_k^T (b - a C).
 // (The multipole columns are near-orthogonal trigonometric functions on the
 // contour, so no pivoting is needed.) Real arithmetic throughout: the complex
 // unknowns come only from the one complex column.
+//
+// The QR is built a column at a time (left-looking: a new column first takes
+// the reflections of the columns before it, then gets its own), because the
+// leading k columns' factors do not depend on the columns after them
+// (Golub & Van Loan, Matrix Computations, 4th ed., sec. 5.2.2): the truncation
+// loop factors only the multipoles it reaches, typically 16-40 of the 40 (or
+// 42-70 of the 70) a pass allows, at 2 n k^2 flops for k columns on n nodes.
+// The reflection of column j acts on rows j.. only, so the first j entries of
+// Q^T a and Q^T b are final once column j is in.
 class ClassFit {
  public:
-  ClassFit(const Eigen::MatrixXd& psi, const Eigen::VectorXcd& wave, const Eigen::MatrixXd& rhs) : qr_(psi) {
-    const auto q = qr_.householderQ().transpose();
-    wave_re_ = q * wave.real();
-    wave_im_ = q * wave.imag();
-    rhs_ = q * rhs;
+  ClassFit(Eigen::Index capacity, const Eigen::VectorXcd& wave, const Eigen::MatrixXd& rhs)
+      : qr_(wave.size(), capacity), tau_(capacity), projected_(wave.size(), 2 + rhs.cols()) {
+    projected_.col(0) = wave.real();
+    projected_.col(1) = wave.imag();
+    projected_.rightCols(rhs.cols()) = rhs;
     wave_norm2_ = wave.squaredNorm();
     wave_dot_rhs_ = wave.adjoint() * rhs.cast<cd>();
   }
 
-  // Solution with the first k columns of Psi for right-hand side j.
+  Eigen::Index columns() const { return columns_; }
+
+  // Appends the next column of Psi and factors it.
+  void add_column(const Eigen::Ref<const Eigen::VectorXd>& column) {
+    const Eigen::Index n = qr_.rows(), j = columns_;
+    auto a = qr_.col(j);
+    a = column;
+    for (Eigen::Index i = 0; i < j; ++i) reflect(i, a.tail(n - i));
+    // Householder vector v = [1; essential] of a(j..) with H a(j..) = beta e_1
+    // (the convention of Eigen's makeHouseholder, which the QR used before).
+    const double c0 = a(j);
+    const double tail_norm2 = a.tail(n - j - 1).squaredNorm();
+    double beta = c0, tau = 0.0;
+    if (tail_norm2 > std::numeric_limits<double>::min()) {
+      beta = std::sqrt(c0 * c0 + tail_norm2);
+      if (c0 >= 0.0) beta = -beta;
+      a.tail(n - j - 1) /= c0 - beta;
+      tau = (beta - c0) / beta;
+    } else {
+      a.tail(n - j - 1).setZero();
+    }
+    a(j) = beta;
+    tau_(j) = tau;
+    for (Eigen::Index c = 0; c < projected_.cols(); ++c) reflect(j, projected_.col(c).tail(n - j));
+    ++columns_;
+  }
+
+  // Solution with the first k columns of Psi for right-hand side j (k <= columns()).
   void solve(Eigen::Index k, Eigen::Index j, cd& C, Eigen::VectorXcd& p) const {
-    const Eigen::VectorXd ar = wave_re_.head(k), ai = wave_im_.head(k), b = rhs_.col(j).head(k);
+    const auto ar = projected_.col(0).head(k), ai = projected_.col(1).head(k), b = projected_.col(2 + j).head(k);
     const cd at_b(ar.dot(b), -ai.dot(b));  // (Q_k^T a)^H (Q_k^T b)
     const double at_norm2 = ar.squaredNorm() + ai.squaredNorm();
     C = (wave_dot_rhs_(j) - at_b) / (wave_norm2_ - at_norm2);
-    const auto R = qr_.matrixQR().topLeftCorner(k, k).triangularView<Eigen::Upper>();
+    const auto R = qr_.topLeftCorner(k, k).triangularView<Eigen::Upper>();
     const Eigen::VectorXd pr = R.solve(b - ar * C.real() + ai * C.imag());
     const Eigen::VectorXd pi_ = R.solve(-ar * C.imag() - ai * C.real());
     p = pr.cast<cd>() + I * pi_.cast<cd>();
   }
 
  private:
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr_;
-  Eigen::VectorXd wave_re_, wave_im_;
-  Eigen::MatrixXd rhs_;
+  // x -= tau_i v_i (v_i^T x) for the reflection of column i, x = rows i.. of a vector.
+  template <typename Segment>
+  void reflect(Eigen::Index i, Segment&& x) const {
+    const Eigen::Index len = x.size() - 1;
+    const auto essential = qr_.col(i).tail(len);
+    const double w = tau_(i) * (x(0) + essential.dot(x.tail(len)));
+    x(0) -= w;
+    x.tail(len) -= w * essential;
+  }
+
+  Eigen::MatrixXd qr_;          // R above the diagonal, the essential parts of the reflections below
+  Eigen::VectorXd tau_;
+  Eigen::MatrixXd projected_;   // Q^T [Re a, Im a, b], final in rows < columns_
+  Eigen::Index columns_ = 0;
   double wave_norm2_ = 0.0;
   Eigen::RowVectorXcd wave_dot_rhs_;
 };
@@ -212,18 +259,16 @@ State solve_stage(const LewisForm& f, double omega, const Environment& env, cons
   const double K = omega * omega / env.g * Ms;  // K~ = K M_s
   const double a1 = f.a1, a3 = f.a3;
 
-  // Potential and stream-function values of every basis function at the nodes:
-  // symmetric class columns = multipoles 1..max_m; antisymmetric = constant, multipoles.
+  // Wave terms and body conditions at the nodes; the multipole columns follow
+  // on demand (add_multipoles): symmetric class columns = multipoles 1..m,
+  // antisymmetric = constant, multipoles 1..m.
   Eigen::VectorXcd sym_wave_phi(rows), sym_wave_psi(rows), anti_wave_phi(rows), anti_wave_psi(rows);
-  Eigen::MatrixXd sym_phi(rows, max_m), sym_psi(rows, max_m);
-  Eigen::MatrixXd anti_phi(rows, 1 + max_m), anti_psi(rows, 1 + max_m);
   Eigen::MatrixXd sym_rhs(rows, 1), anti_rhs(rows, 2);
-  std::vector<cd> p(static_cast<std::size_t>(2 * max_m + 5));
-  // 1 / (2m + j), j = -1 .. 4, per multipole: the basis loop below multiplies
-  // instead of dividing (its divisions were a third of a Lewis solve).
-  std::array<std::array<double, 6>, 71> inverse{};  // max_m <= 70 (solve_state)
-  for (int m = 1; m <= max_m; ++m)
-    for (int j = -1; j <= 4; ++j) inverse[static_cast<std::size_t>(m)][static_cast<std::size_t>(j + 1)] = 1.0 / (2.0 * m + j);
+  // Powers varsigma^-n = e^{-i n theta} on |varsigma| = 1, one column per n,
+  // made up to the highest a multipole needs (2m + 4); the product written out:
+  // std::complex's carries the __muldc3 NaN branch.
+  Eigen::ArrayXXd power_re(rows, 2 * max_m + 5), power_im(rows, 2 * max_m + 5);
+  Eigen::ArrayXd v_re(rows), v_im(rows);
   for (Eigen::Index i = 0; i < rows; ++i) {
     const Node& n = nodes[static_cast<std::size_t>(i)];
     const WaveTerms wt = wave_terms(K, n);
@@ -234,31 +279,17 @@ State solve_stage(const LewisForm& f, double omega, const Environment& env, cons
     const cd standing_dipole = I * K * wt.standing;
     anti_wave_phi(i) = dipole.real() - I * standing_dipole.real();
     anti_wave_psi(i) = dipole.imag() - I * standing_dipole.imag();
-    anti_phi(i, 0) = 0.0;
-    anti_psi(i, 0) = 1.0;
-    // Powers varsigma^-n on |varsigma| = 1: e^{-i n theta}.
-    // (The product written out: std::complex's carries the __muldc3 NaN branch.)
-    const double vr = n.varsigma.real(), vi = -n.varsigma.imag();
-    p[0] = 1.0;
-    for (std::size_t k = 1; k < p.size(); ++k)
-      p[k] = {p[k - 1].real() * vr - p[k - 1].imag() * vi, p[k - 1].real() * vi + p[k - 1].imag() * vr};
-    for (int m = 1; m <= max_m; ++m) {
-      const auto m2 = static_cast<std::size_t>(2 * m);
-      const auto& q = inverse[static_cast<std::size_t>(m)];  // q[j + 1] = 1 / (2m + j)
-      const cd sym = p[m2] + K * (p[m2 - 1] * q[0] + a1 * q[2] * p[m2 + 1] - 3.0 * a3 * q[4] * p[m2 + 3]);
-      const cd anti = I * (p[m2 + 1] + K * (p[m2] * q[1] + a1 * q[3] * p[m2 + 2] - 3.0 * a3 * q[5] * p[m2 + 4]));
-      sym_phi(i, m - 1) = sym.real();
-      sym_psi(i, m - 1) = sym.imag();
-      anti_phi(i, m) = anti.real();
-      anti_psi(i, m) = anti.imag();
-    }
+    v_re(i) = n.varsigma.real();
+    v_im(i) = -n.varsigma.imag();
     // Body conditions on the stream function (unit velocities; see lewis.hpp):
     // heave psi = -y, sway psi = z = -u (+ const), roll psi = -r^2/2 (+ const).
     sym_rhs(i, 0) = -n.y;
     anti_rhs(i, 0) = -n.u;
     anti_rhs(i, 1) = -0.5 * (n.u * n.u + n.y * n.y);
   }
-  const ClassFit sym_fit(sym_psi, sym_wave_psi, sym_rhs), anti_fit(anti_psi, anti_wave_psi, anti_rhs);
+  power_re.col(0).setOnes();
+  power_im.col(0).setZero();
+  Eigen::Index powers = 1;
 
   // The three contour integrals int phi du, int phi dy, int phi d(r^2/2) over the
   // port half (dimensionless) are linear in the strengths: integrate each basis
@@ -270,12 +301,49 @@ State solve_stage(const LewisForm& f, double omega, const Environment& env, cons
     weights(1, i) = n.weight * n.dy;
     weights(2, i) = n.weight * (n.u * n.du + n.y * n.dy);
   }
-  const Eigen::MatrixXd sym_int = weights * sym_phi, anti_int = weights * anti_phi;
   const Eigen::Vector3cd sym_wave_int = weights.cast<cd>() * sym_wave_phi;
   const Eigen::Vector3cd anti_wave_int = weights.cast<cd>() * anti_wave_phi;
 
+  ClassFit sym_fit(max_m, sym_wave_psi, sym_rhs), anti_fit(1 + max_m, anti_wave_psi, anti_rhs);
+  Eigen::MatrixXd sym_phi(rows, max_m), anti_phi(rows, 1 + max_m);
+  Eigen::MatrixXd sym_int(3, max_m), anti_int(3, 1 + max_m);
+  anti_phi.col(0).setZero();  // the constant stream function: no potential
+  anti_int.col(0).setZero();
+  anti_fit.add_column(Eigen::VectorXd::Ones(rows));
+  int multipoles = 0;
+  Eigen::ArrayXd sym_psi(rows), anti_psi(rows);
+  // Multipoles up to m in both classes (Tasai's forms above), 1 / (2m + j)
+  // multiplied rather than divided (the divisions were a third of a solve).
+  auto add_multipoles = [&](int m) {
+    for (; powers <= 2 * m + 4; ++powers) {
+      const auto pr = power_re.col(powers - 1), pi_ = power_im.col(powers - 1);
+      power_re.col(powers) = pr * v_re - pi_ * v_im;
+      power_im.col(powers) = pr * v_im + pi_ * v_re;
+    }
+    for (int mm = multipoles + 1; mm <= m; ++mm) {
+      const Eigen::Index m2 = 2 * mm;
+      std::array<double, 6> q{};  // q[j + 1] = 1 / (2m + j)
+      for (int j = -1; j <= 4; ++j) q[static_cast<std::size_t>(j + 1)] = 1.0 / (2.0 * mm + j);
+      auto term = [&](const Eigen::ArrayXXd& p, Eigen::Index first, std::size_t qi) {
+        return p.col(first) + K * (p.col(first - 1) * q[qi] + a1 * q[qi + 2] * p.col(first + 1) -
+                                   3.0 * a3 * q[qi + 4] * p.col(first + 3));
+      };
+      // symmetric: varsigma^-2m + K~ [...]; antisymmetric: i (varsigma^-(2m+1) + K~ [...]).
+      sym_phi.col(mm - 1) = term(power_re, m2, 0).matrix();
+      sym_psi = term(power_im, m2, 0);
+      anti_phi.col(mm) = -term(power_im, m2 + 1, 1).matrix();
+      anti_psi = term(power_re, m2 + 1, 1);
+      sym_fit.add_column(sym_psi.matrix());
+      anti_fit.add_column(anti_psi.matrix());
+      sym_int.col(mm - 1) = weights * sym_phi.col(mm - 1);
+      anti_int.col(mm) = weights * anti_phi.col(mm);
+    }
+    multipoles = std::max(multipoles, m);
+  };
+
   const double rho = env.rho;
   auto strengths_with = [&](int m) {
+    add_multipoles(m);
     Strengths s;
     sym_fit.solve(m, 0, s.C3, s.p3);
     anti_fit.solve(1 + m, 0, s.C2, s.p2);
