@@ -149,13 +149,13 @@ WaveTerms wave_terms(double K, const Node& n) {
 // unknowns come only from the one complex column.
 //
 // The QR is built a column at a time (left-looking: a new column first takes
-// the reflections of the columns before it, then gets its own), because the
-// leading k columns' factors do not depend on the columns after them
-// (Golub & Van Loan, Matrix Computations, 4th ed., sec. 5.2.2): the truncation
-// loop factors only the multipoles it reaches, typically 16-40 of the 40 (or
-// 42-70 of the 70) a pass allows, at 2 n k^2 flops for k columns on n nodes.
-// The reflection of column j acts on rows j.. only, so the first j entries of
-// Q^T a and Q^T b are final once column j is in.
+// the reflections of the columns before it, then gets its own). Reflection j
+// and column j of R are made from columns 0..j alone, so the leading k
+// columns' factors are those of the whole basis and the truncation loop
+// factors only the multipoles it reaches: typically 16-40 of the 40 (or 42-70
+// of the 70) a pass allows, at 2 n k^2 flops for k columns on n nodes.
+// Reflection j acts on rows j.. only, so the first j + 1 entries of Q^T a
+// and Q^T b are final once column j is in.
 class ClassFit {
  public:
   ClassFit(Eigen::Index capacity, const Eigen::VectorXcd& wave, const Eigen::MatrixXd& rhs)
