@@ -159,7 +159,7 @@ WaveTerms wave_terms(double K, const Node& n) {
 class ClassFit {
  public:
   ClassFit(Eigen::Index capacity, const Eigen::VectorXcd& wave, const Eigen::MatrixXd& rhs)
-      : qr_(wave.size(), capacity), tau_(capacity), projected_(wave.size(), 2 + rhs.cols()) {
+      : qr_(wave.size(), capacity), tau_(capacity), projected_(wave.size(), 2 + rhs.cols()), gain_(3, capacity) {
     projected_.col(0) = wave.real();
     projected_.col(1) = wave.imag();
     projected_.rightCols(rhs.cols()) = rhs;
@@ -169,8 +169,9 @@ class ClassFit {
 
   Eigen::Index columns() const { return columns_; }
 
-  // Appends the next column of Psi and factors it.
-  void add_column(const Eigen::Ref<const Eigen::VectorXd>& column) {
+  // Appends the next column of Psi and factors it; `integrals` are the three
+  // contour integrals of the same basis function's potential.
+  void add_column(const Eigen::Ref<const Eigen::VectorXd>& column, const Eigen::Vector3d& integrals) {
     const Eigen::Index n = qr_.rows(), j = columns_;
     auto a = qr_.col(j);
     a = column;
@@ -191,15 +192,34 @@ class ClassFit {
     a(j) = beta;
     tau_(j) = tau;
     for (Eigen::Index c = 0; c < projected_.cols(); ++c) reflect(j, projected_.col(c).tail(n - j));
+    // G R = J (J the integrals, one column per basis function) by forward
+    // substitution: column j of G needs columns 0..j of J and R only.
+    gain_.col(j) = (integrals - gain_.leftCols(j) * qr_.col(j).head(j)) / beta;
     ++columns_;
+  }
+
+  // The wave strength C with the first k columns for right-hand side j.
+  cd wave_strength(Eigen::Index k, Eigen::Index j) const {
+    const auto ar = projected_.col(0).head(k), ai = projected_.col(1).head(k), b = projected_.col(2 + j).head(k);
+    const cd at_b(ar.dot(b), -ai.dot(b));  // (Q_k^T a)^H (Q_k^T b)
+    const double at_norm2 = ar.squaredNorm() + ai.squaredNorm();
+    return (wave_dot_rhs_(j) - at_b) / (wave_norm2_ - at_norm2);
+  }
+
+  // J_k p for the multipole strengths p of solve(k, j, C, p), without p:
+  // J_k R_k^-1 = G_k, so J_k p = G_k Q_k^T (b - a C), O(k) per truncation
+  // instead of the two triangular solves.
+  Eigen::Vector3cd multipole_integrals(Eigen::Index k, Eigen::Index j, cd C) const {
+    const auto ar = projected_.col(0).head(k), ai = projected_.col(1).head(k), b = projected_.col(2 + j).head(k);
+    const auto G = gain_.leftCols(k);
+    const Eigen::Vector3d re = G * (b - ar * C.real() + ai * C.imag()), im = G * (-ar * C.imag() - ai * C.real());
+    return re.cast<cd>() + I * im.cast<cd>();
   }
 
   // Solution with the first k columns of Psi for right-hand side j (k <= columns()).
   void solve(Eigen::Index k, Eigen::Index j, cd& C, Eigen::VectorXcd& p) const {
     const auto ar = projected_.col(0).head(k), ai = projected_.col(1).head(k), b = projected_.col(2 + j).head(k);
-    const cd at_b(ar.dot(b), -ai.dot(b));  // (Q_k^T a)^H (Q_k^T b)
-    const double at_norm2 = ar.squaredNorm() + ai.squaredNorm();
-    C = (wave_dot_rhs_(j) - at_b) / (wave_norm2_ - at_norm2);
+    C = wave_strength(k, j);
     const auto R = qr_.topLeftCorner(k, k).triangularView<Eigen::Upper>();
     const Eigen::VectorXd pr = R.solve(b - ar * C.real() + ai * C.imag());
     const Eigen::VectorXd pi_ = R.solve(-ar * C.imag() - ai * C.real());
@@ -220,6 +240,7 @@ class ClassFit {
   Eigen::MatrixXd qr_;          // R above the diagonal, the essential parts of the reflections below
   Eigen::VectorXd tau_;
   Eigen::MatrixXd projected_;   // Q^T [Re a, Im a, b], final in rows < columns_
+  Eigen::MatrixXd gain_;       // G = J R^-1 (3 x columns), J the basis functions' contour integrals
   Eigen::Index columns_ = 0;
   double wave_norm2_ = 0.0;
   Eigen::RowVectorXcd wave_dot_rhs_;
@@ -232,10 +253,11 @@ struct State {
   Eigen::VectorXcd phi2, phi3, phi4;  // dimensionless unit-velocity potentials at the nodes
 };
 
-// Strengths of one truncation.
+// One truncation: its wave strengths and radiation coefficients (the
+// multipole strengths are solved for only where potentials are kept).
 struct Strengths {
+  int multipoles = 0;
   cd C2, C3, C4;
-  Eigen::VectorXcd p2, p3, p4;
   LewisRadiation radiation;
 };
 
@@ -306,10 +328,8 @@ State solve_stage(const LewisForm& f, double omega, const Environment& env, cons
 
   ClassFit sym_fit(max_m, sym_wave_psi, sym_rhs), anti_fit(1 + max_m, anti_wave_psi, anti_rhs);
   Eigen::MatrixXd sym_phi(rows, max_m), anti_phi(rows, 1 + max_m);
-  Eigen::MatrixXd sym_int(3, max_m), anti_int(3, 1 + max_m);
   anti_phi.col(0).setZero();  // the constant stream function: no potential
-  anti_int.col(0).setZero();
-  anti_fit.add_column(Eigen::VectorXd::Ones(rows));
+  anti_fit.add_column(Eigen::VectorXd::Ones(rows), Eigen::Vector3d::Zero());
   int multipoles = 0;
   Eigen::ArrayXd sym_psi(rows), anti_psi(rows);
   // Multipoles up to m in both classes (Tasai's forms above), 1 / (2m + j)
@@ -333,10 +353,8 @@ State solve_stage(const LewisForm& f, double omega, const Environment& env, cons
       sym_psi = term(power_im, m2, 0);
       anti_phi.col(mm) = -term(power_im, m2 + 1, 1).matrix();
       anti_psi = term(power_re, m2 + 1, 1);
-      sym_fit.add_column(sym_psi.matrix());
-      anti_fit.add_column(anti_psi.matrix());
-      sym_int.col(mm - 1) = weights * sym_phi.col(mm - 1);
-      anti_int.col(mm) = weights * anti_phi.col(mm);
+      sym_fit.add_column(sym_psi.matrix(), weights * sym_phi.col(mm - 1));
+      anti_fit.add_column(anti_psi.matrix(), weights * anti_phi.col(mm));
     }
     multipoles = std::max(multipoles, m);
   };
@@ -345,12 +363,13 @@ State solve_stage(const LewisForm& f, double omega, const Environment& env, cons
   auto strengths_with = [&](int m) {
     add_multipoles(m);
     Strengths s;
-    sym_fit.solve(m, 0, s.C3, s.p3);
-    anti_fit.solve(1 + m, 0, s.C2, s.p2);
-    anti_fit.solve(1 + m, 1, s.C4, s.p4);
-    const Eigen::Vector3cd i3 = s.C3 * sym_wave_int + sym_int.leftCols(m).cast<cd>() * s.p3;
-    const Eigen::Vector3cd i2 = s.C2 * anti_wave_int + anti_int.leftCols(1 + m).cast<cd>() * s.p2;
-    const Eigen::Vector3cd i4 = s.C4 * anti_wave_int + anti_int.leftCols(1 + m).cast<cd>() * s.p4;
+    s.multipoles = m;
+    s.C3 = sym_fit.wave_strength(m, 0);
+    s.C2 = anti_fit.wave_strength(1 + m, 0);
+    s.C4 = anti_fit.wave_strength(1 + m, 1);
+    const Eigen::Vector3cd i3 = s.C3 * sym_wave_int + sym_fit.multipole_integrals(m, 0, s.C3);
+    const Eigen::Vector3cd i2 = s.C2 * anti_wave_int + anti_fit.multipole_integrals(1 + m, 0, s.C2);
+    const Eigen::Vector3cd i4 = s.C4 * anti_wave_int + anti_fit.multipole_integrals(1 + m, 1, s.C4);
     // a_ij = -rho Re int phi_j n_i ds, b_ij = rho omega Im int phi_j n_i ds over
     // the whole contour (n into the fluid); on the port half n_y ds = dz = -M_s du,
     // n_z ds = -M_s dy, n_4 ds = -d(r^2/2), and both halves contribute alike.
@@ -385,11 +404,18 @@ State solve_stage(const LewisForm& f, double omega, const Environment& env, cons
     out.imag() += basis * strengths.imag();
     return out;
   };
+  // The multipole strengths themselves only for the truncations whose
+  // potentials are kept.
   auto potentials = [&](const Strengths& s, State& out) {
-    const auto m = static_cast<Eigen::Index>(s.p3.size());
-    out.phi3 = combine(s.C3, sym_wave_phi, sym_phi.leftCols(m), s.p3);
-    out.phi2 = combine(s.C2, anti_wave_phi, anti_phi.leftCols(1 + m), s.p2);
-    out.phi4 = combine(s.C4, anti_wave_phi, anti_phi.leftCols(1 + m), s.p4);
+    const Eigen::Index m = s.multipoles;
+    cd C2, C3, C4;
+    Eigen::VectorXcd p2, p3, p4;
+    sym_fit.solve(m, 0, C3, p3);
+    anti_fit.solve(1 + m, 0, C2, p2);
+    anti_fit.solve(1 + m, 1, C4, p4);
+    out.phi3 = combine(C3, sym_wave_phi, sym_phi.leftCols(m), p3);
+    out.phi2 = combine(C2, anti_wave_phi, anti_phi.leftCols(1 + m), p2);
+    out.phi4 = combine(C4, anti_wave_phi, anti_phi.leftCols(1 + m), p4);
   };
 
   // Adaptive truncation: relative change against the size of each mode's
