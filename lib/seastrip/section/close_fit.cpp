@@ -618,9 +618,10 @@ struct DepthFactors {
   std::array<Eigen::MatrixXd, 2> panel;  // columns x all panels
 };
 
-// int_0^L e^{alpha(s)} ds from the end values e_a, e_b and d = alpha_b - alpha_a.
+// int_0^L e^{alpha(s)} ds from the end values e_a, e_b and d = alpha_b - alpha_a
+// (|e_a|, |e_b| <= 1: no overflow; the series where e_b - e_a would cancel).
 cd panel_exponential(cd e_a, cd e_b, cd d, double L) {
-  if (std::abs(d) < 1e-2) return L * e_a * (1.0 + d * (0.5 + d * (1.0 / 6.0 + d * (1.0 / 24.0 + d / 120.0))));
+  if (std::norm(d) < 1e-4) return L * e_a * (1.0 + d * (0.5 + d * (1.0 / 6.0 + d * (1.0 / 24.0 + d / 120.0))));
   return L * (e_b - e_a) / d;
 }
 
@@ -1389,9 +1390,19 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
     const Point2& a = sec.ends_[static_cast<std::size_t>(pe[0])];
     const Point2& b = sec.ends_[static_cast<std::size_t>(pe[1])];
     const double Lj = sec.length_[static_cast<std::size_t>(j)];
-    cd plus = segment_exponential_integral(k_far * cd(a.z(), a.y()), k_far * cd(b.z(), b.y()), Lj);
-    cd minus = segment_exponential_integral(k_far * cd(a.z(), -a.y()), k_far * cd(b.z(), -b.y()), Lj);
-    if (finite) {
+    cd plus, minus;
+    if (!finite) {
+      // Deep water: e^{K (zeta - i eta)} at the panel ends are the wave term's end
+      // factors, e^{K (zeta + i eta)} their conjugates; the panel integrals from
+      // them (panel_exponential) need no exponential of their own.
+      const auto ia = static_cast<std::size_t>(pe[0]), ib = static_cast<std::size_t>(pe[1]);
+      const cd fa(end_factor_re[ia], end_factor_im[ia]), fb(end_factor_re[ib], end_factor_im[ib]);
+      const Point2& t = sec.tangent_[static_cast<std::size_t>(j)];
+      plus = panel_exponential(std::conj(fa), std::conj(fb), K * Lj * cd(t.z(), t.y()), Lj);
+      minus = panel_exponential(fa, fb, K * Lj * cd(t.z(), -t.y()), Lj);
+    } else {
+      plus = segment_exponential_integral(k_far * cd(a.z(), a.y()), k_far * cd(b.z(), b.y()), Lj);
+      minus = segment_exponential_integral(k_far * cd(a.z(), -a.y()), k_far * cd(b.z(), -b.y()), Lj);
       // e^{-2 k0 h} e^{-k0 zeta} as one exponent (it cannot overflow; apart it can).
       const double shift = -2.0 * k_far * env.depth;
       plus += segment_exponential_integral(cd(shift - k_far * a.z(), k_far * a.y()),
