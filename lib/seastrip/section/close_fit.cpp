@@ -1186,10 +1186,14 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
   // 8-byte stores read back by one 16-byte load, which stalls the store
   // forwarding: a tenth of the solve.)
   std::vector<double> end_factor_re(n_ends), end_factor_im(n_ends);
-  // Per field point f, both images' panel ends side by side, at f * per_row; all
-  // of them in one batch (which sorts them by the work each needs).
+  // Per field point f, both images' panel ends side by side, per_row arguments;
+  // the field points in blocks of about batch_points arguments, each block's in one
+  // batch (which sorts them by the work each needs; a block, not all rows, so that
+  // its arrays stay in the core's cache at a few hundred panels too).
+  constexpr std::size_t batch_points = 4096;
   const std::size_t per_row = static_cast<std::size_t>(images) * n_ends;
-  const std::size_t n_args = static_cast<std::size_t>(P) * per_row;
+  const Index block_rows = std::max<Index>(1, static_cast<Index>(batch_points / per_row));
+  const std::size_t n_args = static_cast<std::size_t>(std::min(block_rows, P)) * per_row;
   // (Per thread and kept from solve to solve: zeroing 5 x 16 bytes per argument
   // afresh cost 3% of a solve.)
   thread_local std::vector<cd> v, exp_v, log_minus_v, h, phi;
@@ -1202,31 +1206,6 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
     end_y[e] = sec.ends_[e].y();
     end_z[e] = sec.ends_[e].z();
   }
-  for (Index f = 0; f < P; ++f) {
-    const Point2& p = sec.mid_[static_cast<std::size_t>(f)];
-    // (log_minus_w_ holds both images of f one after the other, as v does.)
-    const std::size_t row_base = static_cast<std::size_t>(f) * per_row;
-    const cd* log_minus_w = sec.log_minus_w_.data() + row_base;
-    for (int m = 0; m < images; ++m) {
-      const Point2 pm = m == 0 ? p : mirror(p);
-      const std::size_t at = row_base + static_cast<std::size_t>(m) * n_ends;
-      const WaveArguments args{pm, std::exp(K * cd(pm.z(), pm.y())), K, log_K};
-      wave_arguments(args, end_y.data(), end_z.data(), end_factor_re.data(), end_factor_im.data(),
-                     log_minus_w + static_cast<std::size_t>(m) * n_ends, n_ends, v.data() + at, exp_v.data() + at,
-                     log_minus_v.data() + at);
-    }
-  }
-  continued_scaled_exponential_integral_e1(v, exp_v, log_minus_v, h);
-  // Phi = H + ln(-v) (green_function.hpp); v = 0 (a field point on a panel end of
-  // the waterplane) never occurs for midpoints, but is taken care of.
-  for (std::size_t i = 0; i < n_args; ++i) phi[i] = h[i] + log_minus_v[i];
-  for (std::size_t i = 0; i < n_args; ++i) {
-    if (v[i] != cd(0.0, 0.0)) continue;
-    const WaveEndpoint end = wave_endpoint(v[i], exp_v[i]);
-    h[i] = end.h;
-    exp_v[i] = end.exp_v;
-    phi[i] = end.phi;
-  }
   // A body row's wave part (8 per panel, BodyRowWave), before it goes into the
   // column-major matrices; the panels' tangents, parts apart.
   std::vector<double> row(8 * static_cast<std::size_t>(P)), tangent_y(static_cast<std::size_t>(P)),
@@ -1236,73 +1215,106 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
     tangent_z[static_cast<std::size_t>(j)] = sec.tangent_[static_cast<std::size_t>(j)].z();
   }
   const auto buffer = [&](int k) { return row.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(P); };
-  const auto parts = [&](const std::vector<cd>& x, Index f, int m) {
-    return reinterpret_cast<const double*>(x.data() + static_cast<std::size_t>(f) * per_row +
+  // (f0: the block's first row)
+  const auto parts = [&](const std::vector<cd>& x, Index f, Index f0, int m) {
+    return reinterpret_cast<const double*>(x.data() + static_cast<std::size_t>(f - f0) * per_row +
                                            static_cast<std::size_t>(m) * n_ends);
   };
   const BodyRowWave row_wave_template{{nullptr, nullptr}, {nullptr, nullptr}, {nullptr, nullptr},
                                       tangent_y.data(), tangent_z.data(), 0.0, 0.0, inv_K,
                                       buffer(0), buffer(1), buffer(2), buffer(3),
                                       buffer(4), buffer(5), buffer(6), buffer(7)};
-  for (Index f = 0; f < P; ++f) {
-    const Point2& n = sec.normal_[static_cast<std::size_t>(f)];
-    const bool body = f < N;
-    const double w = body ? 0.0 : sec.lid_weight_[static_cast<std::size_t>(f - N)];
-    if (body) {
-      BodyRowWave row_wave = row_wave_template;
-      for (int m = 0; m < 2; ++m) {
-        const int image = std::min(m, images - 1);
-        row_wave.h[m] = parts(h, f, image);
-        row_wave.exp_v[m] = parts(exp_v, f, image);
-        row_wave.phi[m] = parts(phi, f, image);
+  for (Index f0 = 0; f0 < P; f0 += block_rows) {
+    const Index f1 = std::min(P, f0 + block_rows);
+    for (Index f = f0; f < f1; ++f) {
+      const Point2& p = sec.mid_[static_cast<std::size_t>(f)];
+      // (log_minus_w_ holds both images of f one after the other, as v does.)
+      const std::size_t row_base = static_cast<std::size_t>(f - f0) * per_row;
+      const cd* log_minus_w = sec.log_minus_w_.data() + static_cast<std::size_t>(f) * per_row;
+      for (int m = 0; m < images; ++m) {
+        const Point2 pm = m == 0 ? p : mirror(p);
+        const std::size_t at = row_base + static_cast<std::size_t>(m) * n_ends;
+        const WaveArguments args{pm, std::exp(K * cd(pm.z(), pm.y())), K, log_K};
+        wave_arguments(args, end_y.data(), end_z.data(), end_factor_re.data(), end_factor_im.data(),
+                       log_minus_w + static_cast<std::size_t>(m) * n_ends, n_ends, v.data() + at, exp_v.data() + at,
+                       log_minus_v.data() + at);
       }
-      row_wave.normal_y = n.y();
-      row_wave.normal_z = n.z();
-      for (const std::array<int, 2>& run : sec.panel_runs_) {
-        const auto j0 = static_cast<std::size_t>(run[0]);
-        const auto& pe = sec.panel_end_[j0];
-        const auto a = static_cast<std::size_t>(pe[0]), b = static_cast<std::size_t>(pe[1]);
-        const auto count = static_cast<std::size_t>(run[1]);
-        if (mirrored)
-          body_row_wave_mirrored(row_wave, j0, a, b, count);
-        else
-          body_row_wave_full(row_wave, j0, a, b, count);
-      }
-      for (Index j = 0; j < P; ++j) {
-        A_s.re(f, j) += row_wave.dn_s_re[j];
-        A_s.im(f, j) += row_wave.dn_s_im[j];
-        pot_s(f, j) += cd(row_wave.value_s_re[j], row_wave.value_s_im[j]);
-      }
-      if (mirrored) {
-        for (Index j = 0; j < P; ++j) {
-          A_a.re(f, j) += row_wave.dn_a_re[j];
-          A_a.im(f, j) += row_wave.dn_a_im[j];
-          pot_a(f, j) += cd(row_wave.value_a_re[j], row_wave.value_a_im[j]);
-        }
-      }
-      continue;
     }
-    // (d/dz - K (1 + i w)) phi = 0. Body sources satisfy the free-surface
-    // condition there exactly (and have no Rankine part on z = 0), so only
-    // -i K w G is left of them; lid sources add their own jump.
-    for (Index j = 0; j < P; ++j) {
-      const auto& pe = sec.panel_end_[static_cast<std::size_t>(j)];
-      const auto ia = static_cast<std::size_t>(pe[0]), ib = static_cast<std::size_t>(pe[1]);
-      cd lid[2];
-      for (std::size_t m = 0; m < static_cast<std::size_t>(images); ++m) {
-        const std::size_t a = static_cast<std::size_t>(f) * per_row + m * n_ends + ia;
-        const std::size_t b = static_cast<std::size_t>(f) * per_row + m * n_ends + ib;
-        const GreenValue g = wave_panel_integral(WaveEndpoint{phi[a], h[a], exp_v[a]}, WaveEndpoint{phi[b], h[b], exp_v[b]},
-                                                 sec.tangent_[static_cast<std::size_t>(j)], K);
-        lid[m] = j < N ? cd(0.0, -K * w) * g.value : g.d_dz - cd(K, K * w) * g.value;
+    const std::size_t count = static_cast<std::size_t>(f1 - f0) * per_row;
+    continued_scaled_exponential_integral_e1(std::span<const cd>(v.data(), count),
+                                             std::span<const cd>(exp_v.data(), count),
+                                             std::span<const cd>(log_minus_v.data(), count),
+                                             std::span<cd>(h.data(), count));
+    // Phi = H + ln(-v) (green_function.hpp); v = 0 (a field point on a panel end of
+    // the waterplane) never occurs for midpoints, but is taken care of.
+    for (std::size_t i = 0; i < count; ++i) phi[i] = h[i] + log_minus_v[i];
+    for (std::size_t i = 0; i < count; ++i) {
+      if (v[i] != cd(0.0, 0.0)) continue;
+      const WaveEndpoint end = wave_endpoint(v[i], exp_v[i]);
+      h[i] = end.h;
+      exp_v[i] = end.exp_v;
+      phi[i] = end.phi;
+    }
+    for (Index f = f0; f < f1; ++f) {
+      const Point2& n = sec.normal_[static_cast<std::size_t>(f)];
+      const bool body = f < N;
+      const double w = body ? 0.0 : sec.lid_weight_[static_cast<std::size_t>(f - N)];
+      if (body) {
+        BodyRowWave row_wave = row_wave_template;
+        for (int m = 0; m < 2; ++m) {
+          const int image = std::min(m, images - 1);
+          row_wave.h[m] = parts(h, f, f0, image);
+          row_wave.exp_v[m] = parts(exp_v, f, f0, image);
+          row_wave.phi[m] = parts(phi, f, f0, image);
+        }
+        row_wave.normal_y = n.y();
+        row_wave.normal_z = n.z();
+        for (const std::array<int, 2>& run : sec.panel_runs_) {
+          const auto j0 = static_cast<std::size_t>(run[0]);
+          const auto& pe = sec.panel_end_[j0];
+          const auto a = static_cast<std::size_t>(pe[0]), b = static_cast<std::size_t>(pe[1]);
+          const auto run_panels = static_cast<std::size_t>(run[1]);
+          if (mirrored)
+            body_row_wave_mirrored(row_wave, j0, a, b, run_panels);
+          else
+            body_row_wave_full(row_wave, j0, a, b, run_panels);
+        }
+        for (Index j = 0; j < P; ++j) {
+          A_s.re(f, j) += row_wave.dn_s_re[j];
+          A_s.im(f, j) += row_wave.dn_s_im[j];
+          pot_s(f, j) += cd(row_wave.value_s_re[j], row_wave.value_s_im[j]);
+        }
+        if (mirrored) {
+          for (Index j = 0; j < P; ++j) {
+            A_a.re(f, j) += row_wave.dn_a_re[j];
+            A_a.im(f, j) += row_wave.dn_a_im[j];
+            pot_a(f, j) += cd(row_wave.value_a_re[j], row_wave.value_a_im[j]);
+          }
+        }
+        continue;
       }
-      const cd sym = mirrored ? lid[0] + lid[1] : lid[0];
-      A_s.re(f, j) += sym.real();
-      A_s.im(f, j) += sym.imag();
-      if (mirrored) {
-        const cd anti = lid[0] - lid[1];
-        A_a.re(f, j) += anti.real();
-        A_a.im(f, j) += anti.imag();
+      // (d/dz - K (1 + i w)) phi = 0. Body sources satisfy the free-surface
+      // condition there exactly (and have no Rankine part on z = 0), so only
+      // -i K w G is left of them; lid sources add their own jump.
+      for (Index j = 0; j < P; ++j) {
+        const auto& pe = sec.panel_end_[static_cast<std::size_t>(j)];
+        const auto ia = static_cast<std::size_t>(pe[0]), ib = static_cast<std::size_t>(pe[1]);
+        cd lid[2];
+        for (std::size_t m = 0; m < static_cast<std::size_t>(images); ++m) {
+          const std::size_t a = static_cast<std::size_t>(f - f0) * per_row + m * n_ends + ia;
+          const std::size_t b = static_cast<std::size_t>(f - f0) * per_row + m * n_ends + ib;
+          const GreenValue g = wave_panel_integral(WaveEndpoint{phi[a], h[a], exp_v[a]}, WaveEndpoint{phi[b], h[b], exp_v[b]},
+                                                   sec.tangent_[static_cast<std::size_t>(j)], K);
+          lid[m] = j < N ? cd(0.0, -K * w) * g.value : g.d_dz - cd(K, K * w) * g.value;
+        }
+        const cd sym = mirrored ? lid[0] + lid[1] : lid[0];
+        A_s.re(f, j) += sym.real();
+        A_s.im(f, j) += sym.imag();
+        if (mirrored) {
+          const cd anti = lid[0] - lid[1];
+          A_a.re(f, j) += anti.real();
+          A_a.im(f, j) += anti.imag();
+        }
       }
     }
   }
