@@ -1,11 +1,12 @@
 #pragma once
-// SEASTRIP_VECTOR_CLONES: compile a hot loop also for AVX2 and pick
-// it when the processor has it, as the program starts (GCC's target_clones,
-// an ifunc resolved once), while the build itself stays at the x86-64 baseline
-// (SSE2) and runs anywhere. AVX2 does not enable FMA, so the clone rounds every
-// operation as the baseline does: results are the same bit for bit on every
-// machine, only the vector width differs. (Not AVX-512F: its instruction set
-// has fused multiply-adds, which GCC contracts to, changing the rounding.)
+// SEASTRIP_VECTOR_CLONES: compile a hot loop also for AVX-512F and AVX2 and pick
+// the widest the processor has, as the program starts (GCC's target_clones, an
+// ifunc resolved once), while the build itself stays at the x86-64 baseline
+// (SSE2) and runs anywhere. The section library is compiled with
+// -ffp-contract=off (section/CMakeLists.txt): AVX-512F has fused multiply-adds,
+// which GCC would otherwise contract a * b + c to, so every clone rounds every
+// operation as the baseline does, and results are the same bit for bit on every
+// machine; only the vector width differs.
 // Elsewhere (other compilers and architectures, sanitizer builds) the macro is
 // empty.
 
