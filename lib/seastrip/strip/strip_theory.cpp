@@ -642,14 +642,24 @@ WaveExcitation StripTheory::excitation_solved_at(double wave_frequency, double h
 
   WaveExcitation out;
   cd h2_sum = 0.0, h3_sum = 0.0;  // int h dx, for STF's speed terms in pitch and yaw
+  // Strips of the same section share its solution (solve_frequencies), and so
+  // its wave force: evaluated once per distinct section, taken by the others
+  // (the same function of the same solution, so the same numbers). On a barge's
+  // parallel body this is most of the excitation's cost.
+  std::vector<SectionWaveForce> forces(strips_.size());
   for (std::size_t i = 0; i < strips_.size(); ++i) {
     const Strip& s = strips_[i];
     if (!set.solutions[i]) continue;
     // int over the strip of e^{-i k x cos(beta)} (crest at the origin) and of xi times it, xi = x - x_G.
     const PhaseWeights pw = phase_weights(k * cb, s.x, s.length);
     const cd w0 = pw.w0, wxi = pw.w1 - cog_.x() * pw.w0;
-    const SectionWaveForce f = speed == 0.0 ? set.solutions[i]->wave_force(heading_rad)
-                                            : set.solutions[i]->wave_force_at_speed(heading_rad, wave_frequency);
+    const std::size_t first = same_section_as_[i];
+    if (first == i || set.solutions[first] != set.solutions[i])
+      forces[i] = speed == 0.0 ? set.solutions[i]->wave_force(heading_rad)
+                               : set.solutions[i]->wave_force_at_speed(heading_rad, wave_frequency);
+    else
+      forces[i] = forces[first];
+    const SectionWaveForce& f = forces[i];
     const cd fk4 = f.froude_krylov[section_mode::roll] + zg * f.froude_krylov[section_mode::sway];
     const cd h4 = f.diffraction[section_mode::roll] + zg * f.diffraction[section_mode::sway];
     out.froude_krylov(sway) += f.froude_krylov[section_mode::sway] * w0;
