@@ -3,7 +3,14 @@
 // a bad offset table; a hull built here with a dome below its baseline.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+#include <limits>
+#include <map>
+#include <random>
+#include <regex>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/workflow/case_file.hpp"
@@ -100,6 +107,113 @@ TEST(Warnings, RepeatsPerFrequencyCollapseWithTheirCountAndRange) {
   // Nothing to collapse: unchanged.
   const std::vector<std::string> plain{in[0], in[2], in[1]};
   EXPECT_EQ(collapse_repeated_warnings(plain), plain);
+}
+
+// The collapse as first written, with std::regex for the three patterns (the
+// library now scans them by hand, for speed): the reference the hand scan must
+// reproduce exactly, character for character.
+std::vector<std::string> collapse_by_regex(const std::vector<std::string>& warnings) {
+  static const std::regex omega_re(R"(omega = ([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?))");
+  static const std::regex strip_re(R"(^strip ([0-9]+) at x = ([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?) m: )");
+  static const std::regex number_re(R"([-+]?[0-9]+(?:\.[0-9]*)?(?:[eE][-+]?[0-9]+)?)");
+  struct Family {
+    std::size_t first = 0, count = 0;
+    double omega_min = std::numeric_limits<double>::infinity(), omega_max = -std::numeric_limits<double>::infinity();
+    std::set<int> strips;
+    double x_min = std::numeric_limits<double>::infinity(), x_max = -std::numeric_limits<double>::infinity();
+  };
+  std::vector<std::string> keys(warnings.size());
+  std::map<std::string, Family> families;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < warnings.size(); ++i) {
+    const std::string& w = warnings[i];
+    std::smatch omega, strip;
+    if (!std::regex_search(w, omega, omega_re)) continue;
+    std::string body = w;
+    const bool from_strip = std::regex_search(w, strip, strip_re);
+    if (from_strip) body = strip.suffix().str();
+    keys[i] = std::regex_replace(body, number_re, "#");
+    Family& f = families[keys[i]];
+    if (f.count == 0) f.first = i;
+    if (!seen.insert(w).second) continue;
+    ++f.count;
+    const double om = std::stod(omega[1].str());
+    f.omega_min = std::min(f.omega_min, om);
+    f.omega_max = std::max(f.omega_max, om);
+    if (from_strip) {
+      f.strips.insert(std::stoi(strip[1].str()));
+      const double x = std::stod(strip[2].str());
+      f.x_min = std::min(f.x_min, x);
+      f.x_max = std::max(f.x_max, x);
+    }
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < warnings.size(); ++i) {
+    if (keys[i].empty()) {
+      out.push_back(warnings[i]);
+      continue;
+    }
+    const Family& f = families.at(keys[i]);
+    if (f.first != i) continue;
+    if (f.count == 1) {
+      out.push_back(warnings[i]);
+      continue;
+    }
+    std::string where;
+    if (!f.strips.empty())
+      where = fmt::format(", at {} strip{} between x = {:.4g} and {:.4g} m", f.strips.size(),
+                          f.strips.size() == 1 ? "" : "s", f.x_min, f.x_max);
+    out.push_back(fmt::format("{} [and {} more like it: {} in all, at omega = {:.4g} to {:.4g} rad/s{}]", warnings[i],
+                              f.count - 1, f.count, f.omega_min, f.omega_max, where));
+  }
+  return out;
+}
+
+TEST(Warnings, CollapseScansNumbersAsTheRegexDid) {
+  // Warnings put together at random from the pieces where a hand scan of the
+  // patterns could part from the regex: signs without digits, "1.", ".5",
+  // "1.2.3", exponents with and without digits ("1e", "1e+", "7E+09"), a
+  // number glued to a word, "omega = " without a number before one with it, a
+  // strip prefix broken in each of its parts, bytes beyond ASCII.
+  const std::vector<std::string> numbers{"1",  "12.5", "-0.75", "+3",   "1.",  ".5",    "1.2.3", "2e-05", "1e",
+                                         "1e+", "7E+09", "-",   "+.e5", "0.0", "-1.5e-3", "3.1e+2x", "9e9e9"};
+  const std::vector<std::string> words{"close-fit: section under-resolved at ", "omega = ", "omega =", " rad/s", ": ",
+                                       "N", " panels", "x", "e", "E", "\xce\xbb/120", " (K M_s = ", ")", "omega = -",
+                                       "; last relative change ", " with ", "strip "};
+  const std::vector<std::string> prefixes{"",
+                                          "strip {} at x = {} m: ",
+                                          "strip {} at x = {}m: ",
+                                          "strip  at x = {} m: ",
+                                          "strip {} at x= {} m: ",
+                                          " strip {} at x = {} m: "};
+  std::mt19937 rng(20261218);
+  auto pick = [&](const std::vector<std::string>& v) { return v[std::uniform_int_distribution<std::size_t>(0, v.size() - 1)(rng)]; };
+  std::vector<std::string> warnings;
+  for (int n = 0; n < 3000; ++n) {
+    std::string w = fmt::format(fmt::runtime(pick(prefixes)), std::uniform_int_distribution<int>(1, 40)(rng), pick(numbers));
+    // Few shapes of sentence, so that families form and the counts and ranges are compared too.
+    const int shape = std::uniform_int_distribution<int>(0, 5)(rng);
+    if (shape < 3) {
+      w += fmt::format("close-fit: section under-resolved at omega = {} rad/s: {} panels", pick(numbers), pick(numbers));
+    } else {
+      for (int k = std::uniform_int_distribution<int>(1, 8)(rng); k > 0; --k) w += pick(words) + pick(numbers);
+    }
+    warnings.push_back(std::move(w));
+  }
+  // Each warning must parse where the reference does; the numbers picked
+  // include some stod cannot read ("-", "+.e5"), which the reference throws on.
+  std::vector<std::string> readable;
+  for (const std::string& w : warnings) {
+    try {
+      collapse_by_regex({w});
+      readable.push_back(w);
+    } catch (const std::exception&) {
+    }
+  }
+  ASSERT_GT(readable.size(), 2000u);
+  const std::vector<std::string> expected = collapse_by_regex(readable);
+  ASSERT_LT(expected.size(), readable.size());  // some families collapsed
+  EXPECT_EQ(collapse_repeated_warnings(readable), expected);
 }
 
 TEST(Validity, FlagsNameTheLowEncounterFrequencyAndTheShortWaves) {

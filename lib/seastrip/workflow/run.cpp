@@ -4,8 +4,9 @@
 #include <fmt/format.h>
 #include <limits>
 #include <map>
-#include <regex>
+#include <optional>
 #include <set>
+#include <string_view>
 #include <utility>
 
 #include "seastrip/core/error.hpp"
@@ -20,13 +21,101 @@ std::vector<std::string> CaseRun::warnings() const {
   return all;
 }
 
+namespace {
+
+// The patterns of the warnings' numbers, scanned by hand: std::regex took 2% of
+// a Wigley run and more of the North Sea barge's (thousands of section
+// warnings), for three fixed patterns. Each function gives what the ECMAScript
+// pattern in its comment matches at s[p] (its length, 0 for no match); nothing
+// follows the patterns' optional parts that could make the regex backtrack out
+// of them, so the greedy scan is the regex's match.
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_sign(char c) { return c == '+' || c == '-'; }
+
+// [eE][-+]?[0-9]+
+std::size_t exponent_length(std::string_view s, std::size_t p) {
+  if (p >= s.size() || (s[p] != 'e' && s[p] != 'E')) return 0;
+  std::size_t i = p + 1;
+  if (i < s.size() && is_sign(s[i])) ++i;
+  const std::size_t digits = i;
+  while (i < s.size() && is_digit(s[i])) ++i;
+  return i > digits ? i - p : 0;
+}
+
+// [-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?  (a number as the warnings print it, loosely)
+std::size_t loose_number_length(std::string_view s, std::size_t p) {
+  std::size_t i = p;
+  if (i < s.size() && is_sign(s[i])) ++i;
+  const std::size_t body = i;
+  while (i < s.size() && (is_digit(s[i]) || s[i] == '.')) ++i;
+  if (i == body) return 0;
+  return i + exponent_length(s, i) - p;
+}
+
+// [-+]?[0-9]+(?:\.[0-9]*)?(?:[eE][-+]?[0-9]+)?
+std::size_t number_length(std::string_view s, std::size_t p) {
+  std::size_t i = p;
+  if (i < s.size() && is_sign(s[i])) ++i;
+  const std::size_t digits = i;
+  while (i < s.size() && is_digit(s[i])) ++i;
+  if (i == digits) return 0;
+  if (i < s.size() && s[i] == '.')
+    for (++i; i < s.size() && is_digit(s[i]);) ++i;
+  return i + exponent_length(s, i) - p;
+}
+
+// The number after the first "omega = " that has one: regex_search of
+// "omega = ([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?)", its group; nullopt if none.
+std::optional<std::string_view> omega_of(std::string_view w) {
+  constexpr std::string_view tag = "omega = ";
+  for (std::size_t q = w.find(tag); q != std::string_view::npos; q = w.find(tag, q + 1))
+    if (const std::size_t n = loose_number_length(w, q + tag.size())) return w.substr(q + tag.size(), n);
+  return std::nullopt;
+}
+
+// The "strip N at x = X m: " strip theory puts before a section's warning:
+// "^strip ([0-9]+) at x = ([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?) m: ".
+struct StripPrefix {
+  std::string_view strip, x;
+  std::size_t length = 0;
+};
+std::optional<StripPrefix> strip_prefix_of(std::string_view w) {
+  constexpr std::string_view head = "strip ", at = " at x = ", tail = " m: ";
+  if (!w.starts_with(head)) return std::nullopt;
+  std::size_t i = head.size();
+  while (i < w.size() && is_digit(w[i])) ++i;
+  if (i == head.size() || w.substr(i, at.size()) != at) return std::nullopt;
+  StripPrefix out;
+  out.strip = w.substr(head.size(), i - head.size());
+  i += at.size();
+  const std::size_t n = loose_number_length(w, i);
+  if (n == 0 || w.substr(i + n, tail.size()) != tail) return std::nullopt;
+  out.x = w.substr(i, n);
+  out.length = i + n + tail.size();
+  return out;
+}
+
+// Every number blanked: regex_replace(body, "[-+]?[0-9]+(?:\.[0-9]*)?(?:[eE][-+]?[0-9]+)?", "#").
+std::string numbers_blanked(std::string_view body) {
+  std::string out;
+  out.reserve(body.size());
+  for (std::size_t i = 0; i < body.size();) {
+    if (const std::size_t n = number_length(body, i)) {
+      out += '#';
+      i += n;
+    } else {
+      out += body[i++];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<std::string> collapse_repeated_warnings(const std::vector<std::string>& warnings) {
   // A warning is per frequency if it names "omega = <number>"; its family is
   // the sentence with every number blanked and the "strip N at x = X m: "
   // that strip theory puts in front of a section's warning removed.
-  static const std::regex omega_re(R"(omega = ([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?))");
-  static const std::regex strip_re(R"(^strip ([0-9]+) at x = ([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?) m: )");
-  static const std::regex number_re(R"([-+]?[0-9]+(?:\.[0-9]*)?(?:[eE][-+]?[0-9]+)?)");
   struct Family {
     std::size_t first = 0, count = 0;
     double omega_min = std::numeric_limits<double>::infinity(), omega_max = -std::numeric_limits<double>::infinity();
@@ -38,23 +127,20 @@ std::vector<std::string> collapse_repeated_warnings(const std::vector<std::strin
   std::set<std::string> seen;
   for (std::size_t i = 0; i < warnings.size(); ++i) {
     const std::string& w = warnings[i];
-    std::smatch omega;
-    if (!std::regex_search(w, omega, omega_re)) continue;
-    std::smatch strip;
-    std::string body = w;
-    const bool from_strip = std::regex_search(w, strip, strip_re);
-    if (from_strip) body = strip.suffix().str();
-    keys[i] = std::regex_replace(body, number_re, "#");
+    const std::optional<std::string_view> omega = omega_of(w);
+    if (!omega) continue;
+    const std::optional<StripPrefix> strip = strip_prefix_of(w);
+    keys[i] = numbers_blanked(std::string_view(w).substr(strip ? strip->length : 0));
     Family& f = families[keys[i]];
     if (f.count == 0) f.first = i;
     if (!seen.insert(w).second) continue;  // the same sentence again: not another occurrence
     ++f.count;
-    const double om = std::stod(omega[1].str());
+    const double om = std::stod(std::string(*omega));
     f.omega_min = std::min(f.omega_min, om);
     f.omega_max = std::max(f.omega_max, om);
-    if (from_strip) {
-      f.strips.insert(std::stoi(strip[1].str()));
-      const double x = std::stod(strip[2].str());
+    if (strip) {
+      f.strips.insert(std::stoi(std::string(strip->strip)));
+      const double x = std::stod(std::string(strip->x));
       f.x_min = std::min(f.x_min, x);
       f.x_max = std::max(f.x_max, x);
     }
