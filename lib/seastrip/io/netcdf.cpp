@@ -2,11 +2,13 @@
 #include "seastrip/io/netcdf.hpp"
 
 #include <H5public.h>
+#include <dlfcn.h>
 #include <netcdf.h>
 
 #include <algorithm>
 #include <array>
 #include <complex>
+#include <cstring>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <random>
@@ -26,40 +28,85 @@ namespace fs = std::filesystem;
 // One open netCDF dataset; closed (and so flushed) by close() or, on an
 // exception, by the destructor. Every call goes through check(), which turns a
 // netCDF status into an InputError naming the target file.
+// netCDF's C library is opened when the first netCDF file is written, not
+// linked: it brings some 40 libraries (HDF5, curl, TLS, Kerberos, LDAP, ...)
+// whose loading and start-up took 18 of the 28 ms every seastrip process spent
+// before main (docs/performance.md#cli-runs), in runs that never write netCDF.
+// The functions are netcdf.h's own declarations (decltype), found by name in
+// the library the build found (its SONAME, from CMake).
+struct NetcdfLibrary {
+  decltype(&::nc_create) create;
+  decltype(&::nc_close) close;
+  decltype(&::nc_strerror) strerror;
+  decltype(&::nc_def_dim) def_dim;
+  decltype(&::nc_def_var) def_var;
+  decltype(&::nc_put_att_text) put_att_text;
+  decltype(&::nc_put_att_double) put_att_double;
+  decltype(&::nc_put_att_int) put_att_int;
+  decltype(&::nc_put_var_double) put_var_double;
+  decltype(&::nc_put_var_string) put_var_string;
+  decltype(&::nc_enddef) enddef;
+};
+
 // HDF5 (netCDF-4's storage) closes every file still open from an atexit
 // handler. A file whose final flush failed (a full disk: nc_close reports "HDF
 // error") stays half-closed inside HDF5 1.10, and that handler then crashes in
 // H5F__close_cb (SIGSEGV after the error has been reported and the temporary
 // file removed; reproduced with a 512 kB tmpfs and the North Sea barge's 1 MB
-// file). So HDF5 is told, before netCDF first opens it, not to clean up at exit:
-// every file this writer makes is closed explicitly, and one left open by a
-// failure is a temporary that StagedFiles removes. H5dont_atexit fails harmlessly
-// (and changes nothing) when HDF5 is already initialised, e.g. by another
-// library in a Python process.
-void keep_hdf5_out_of_exit() {
-  static const bool done = [] {
-    H5dont_atexit();
-    return true;
-  }();
-  (void)done;
+// file). So HDF5 is told, before netCDF first opens it (right after the library
+// is loaded), not to clean up at exit: every file this writer makes is closed
+// explicitly, and one left open by a failure is a temporary that StagedFiles
+// removes. H5dont_atexit fails harmlessly (and changes nothing) when HDF5 is
+// already initialised, e.g. by another library in a Python process.
+NetcdfLibrary load_netcdf() {
+  constexpr const char* file = SEASTRIP_NETCDF_LIBRARY;
+  void* lib = dlopen(file, RTLD_NOW | RTLD_LOCAL);
+  if (!lib) throw Error(fmt::format("netCDF output needs the netCDF C library {}: {}", file, dlerror()));
+  auto find = [&]<typename F>(F& f, const char* name) {
+    void* p = dlsym(lib, name);  // the library's own symbols, then its dependencies' (HDF5)
+    if (!p) throw Error(fmt::format("netCDF output: {} has no function {}", file, name));
+    static_assert(sizeof(F) == sizeof(p));
+    std::memcpy(&f, &p, sizeof(f));  // POSIX: an object pointer from dlsym holds a function's address
+  };
+  NetcdfLibrary nc{};
+  find(nc.create, "nc_create");
+  find(nc.close, "nc_close");
+  find(nc.strerror, "nc_strerror");
+  find(nc.def_dim, "nc_def_dim");
+  find(nc.def_var, "nc_def_var");
+  find(nc.put_att_text, "nc_put_att_text");
+  find(nc.put_att_double, "nc_put_att_double");
+  find(nc.put_att_int, "nc_put_att_int");
+  find(nc.put_var_double, "nc_put_var_double");
+  find(nc.put_var_string, "nc_put_var_string");
+  find(nc.enddef, "nc_enddef");
+  decltype(&::H5dont_atexit) dont_atexit = nullptr;
+  find(dont_atexit, "H5dont_atexit");
+  dont_atexit();
+  return nc;
+}
+
+// Loaded once per process, at the first netCDF file (again after a failure).
+const NetcdfLibrary& netcdf() {
+  static const NetcdfLibrary nc = load_netcdf();
+  return nc;
 }
 
 class Dataset {
  public:
   Dataset(const fs::path& tmp, std::string target) : target_(std::move(target)), directory_(tmp.parent_path()) {
-    keep_hdf5_out_of_exit();
-    check(nc_create(tmp.c_str(), NC_NETCDF4 | NC_CLOBBER, &id_), "create");
+    check(netcdf().create(tmp.c_str(), NC_NETCDF4 | NC_CLOBBER, &id_), "create");
     open_ = true;
   }
   ~Dataset() {
-    if (open_) nc_close(id_);
+    if (open_) netcdf().close(id_);
   }
   Dataset(const Dataset&) = delete;
   Dataset& operator=(const Dataset&) = delete;
 
   void check(int status, const char* what) const {
     if (status == NC_NOERR) return;
-    std::string message = fmt::format("netCDF {}: {}", what, nc_strerror(status));
+    std::string message = fmt::format("netCDF {}: {}", what, netcdf().strerror(status));
     // A full disk shows only as "HDF error" (HDF5 does not pass errno up): say
     // what is left on the device, the usual cause.
     std::error_code ec;
@@ -70,26 +117,26 @@ class Dataset {
   }
   int dim(const char* name, std::size_t n) {
     int d = 0;
-    check(nc_def_dim(id_, name, n, &d), name);
+    check(netcdf().def_dim(id_, name, n, &d), name);
     return d;
   }
   int var(const char* name, nc_type type, std::vector<int> dims) {
     int v = 0;
-    check(nc_def_var(id_, name, type, static_cast<int>(dims.size()), dims.data(), &v), name);
+    check(netcdf().def_var(id_, name, type, static_cast<int>(dims.size()), dims.data(), &v), name);
     return v;
   }
   void text(int var, const char* name, const std::string& value) {
-    check(nc_put_att_text(id_, var, name, value.size(), value.c_str()), name);
+    check(netcdf().put_att_text(id_, var, name, value.size(), value.c_str()), name);
   }
-  void put(int var, const std::vector<double>& values) { check(nc_put_var_double(id_, var, values.data()), "put"); }
+  void put(int var, const std::vector<double>& values) { check(netcdf().put_var_double(id_, var, values.data()), "put"); }
   void put_strings(int var, const std::vector<const char*>& values) {
     std::vector<const char*> v = values;
-    check(nc_put_var_string(id_, var, v.data()), "put strings");
+    check(netcdf().put_var_string(id_, var, v.data()), "put strings");
   }
-  void end_definitions() { check(nc_enddef(id_), "enddef"); }
+  void end_definitions() { check(netcdf().enddef(id_), "enddef"); }
   void close() {
     open_ = false;
-    check(nc_close(id_), "close");
+    check(netcdf().close(id_), "close");
   }
   int id() const { return id_; }
 
@@ -106,12 +153,12 @@ void put_attribute(Dataset& f, int var, const Attribute& a) {
   if (const std::string* text = std::get_if<std::string>(&a.value)) {
     f.text(var, name, *text);
   } else if (const double* d = std::get_if<double>(&a.value)) {
-    f.check(nc_put_att_double(f.id(), var, name, NC_DOUBLE, 1, d), name);
+    f.check(netcdf().put_att_double(f.id(), var, name, NC_DOUBLE, 1, d), name);
   } else if (const int* i = std::get_if<int>(&a.value)) {
-    f.check(nc_put_att_int(f.id(), var, name, NC_INT, 1, i), name);
+    f.check(netcdf().put_att_int(f.id(), var, name, NC_INT, 1, i), name);
   } else {
     const auto& v = std::get<std::vector<double>>(a.value);
-    f.check(nc_put_att_double(f.id(), var, name, NC_DOUBLE, v.size(), v.data()), name);
+    f.check(netcdf().put_att_double(f.id(), var, name, NC_DOUBLE, v.size(), v.data()), name);
   }
 }
 
