@@ -19,7 +19,8 @@
 # temporary folder: Wigley I at zero speed only, Wigley I with Lewis sections
 # (the same speeds), the S-175 at zero speed only, at zero speed and 20 kn
 # (one forward speed: its cost over the zero-speed run is what forward speed
-# adds, same strips, frequencies and headings), and with Lewis sections.
+# adds, same strips, frequencies and headings), and with Lewis sections; the
+# box with close-fit sections (the work PDStrip does on it).
 # ONLY=REGEX runs the cases whose name matches.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,9 +39,13 @@ cp hulls/s175/s175.offsets "$tmp/"
 sed 's/^\(  speeds:\).*/\1 [0.0]/' hulls/s175/s175.yaml >"$tmp/s175-zero-speed.yaml"
 sed 's/^\(  speeds:\).*/\1 [0.0, 10.288889]/' hulls/s175/s175.yaml >"$tmp/s175-one-speed.yaml"
 sed 's/^\(  method:\).*/\1 lewis/' hulls/s175/s175.yaml >"$tmp/s175-lewis.yaml"
+# The box as PDStrip solves it (close-fit panels; docs/performance.md, PDStrip side by side).
+sed -e 's/^\(  method:\).*/\1 closefit/' -e "s|^\(  mesh:\).*|\1 $PWD/hulls/box-100x20x5/box.stl|" \
+  hulls/box-100x20x5/box-100x20x5.yaml >"$tmp/box-closefit.yaml"
 
 cases=(
   "box 100x20x5, half-circle, 96 w x 2 headings, U = 0|hulls/box-100x20x5/box-100x20x5.yaml"
+  "box 100x20x5, close-fit, 96 w x 2 headings, U = 0|$tmp/box-closefit.yaml"
   "North Sea barge, close-fit, 93 w x 13 headings, U = 0|hulls/north-sea-barge/north-sea-barge.yaml"
   "Wigley I, close-fit, 61 w, head seas, U = 0|$tmp/wigley-1-zero-speed.yaml"
   "Wigley I, close-fit, 61 w, head seas, Fn 0, 0.2, 0.3|hulls/wigley-1/wigley-1.yaml"
@@ -59,9 +64,11 @@ fi
 
 median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 
-# One timed run: "cpu sys wall" in seconds.
+# One timed run: "cpu sys wall" in seconds, to the millisecond (bash's time;
+# /usr/bin/time prints hundredths, too coarse for the box's 30 ms).
 timed() {
-  /usr/bin/time -o "$tmp/time" -f "%U %S %e" "$1" rao "$2" >/dev/null 2>&1
+  local TIMEFORMAT='%3U %3S %3R'
+  { time "$1" rao "$2" >/dev/null 2>&1; } 2>"$tmp/time"
   awk '{printf "%.3f %.3f %.3f\n", $1 + $2, $2, $3}' "$tmp/time"
 }
 
