@@ -442,7 +442,6 @@ void StripTheory::solve_frequencies(const std::vector<double>& frequencies) cons
   // The first error in the order of the work, as a sequential run would meet it.
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
-  std::set<std::string> seen(warnings_.begin(), warnings_.end());
   for (std::size_t f = 0; f < todo.size(); ++f) {
     SectionSet& set = *sets[f];
     for (std::size_t i = 0; i < n; ++i)
@@ -451,7 +450,7 @@ void StripTheory::solve_frequencies(const std::vector<double>& frequencies) cons
       if (!set.solutions[i]) continue;
       for (const std::string& w : set.solutions[i]->warnings()) {
         std::string line = fmt::format("strip {} at x = {:.4g} m: {}", i + 1, strips_[i].x, w);
-        if (seen.insert(line).second) warnings_.push_back(std::move(line));
+        if (warning_lines_.insert(line).second) warnings_.push_back(std::move(line));
       }
     }
     cache_.emplace(todo[f], std::move(sets[f]));
