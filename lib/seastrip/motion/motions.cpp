@@ -43,27 +43,44 @@ NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffnes
   mode.dof = dof;
   const double c = stiffness(dof, dof), m = mass(dof, dof);
   if (!(c > 0.0) || !(m > 0.0)) return mode;
+  // The fixed point omega = g(omega) = sqrt(C / (M + A(omega))) as the root of
+  // f = g - omega: a damped fixed-point step first (A(omega) falls with omega
+  // near heave resonance, which can make the plain iteration oscillate), then
+  // secant steps on f, which converge superlinearly where the damped steps gain
+  // about one bit each (from a start 1e-3 off, some 17 steps to 1e-8; every step
+  // is a solve of every section when A is computed exactly). A secant step that
+  // would not stay within a factor 2 of omega (or the last two f equal: A with a
+  // jump, a close-fit panel level changing in between) is replaced by the damped
+  // one. The answer is the last omega at which A was evaluated, with
+  // |g - omega| <= 1e-8 omega there.
   double w = initial_frequency > 0.0 ? initial_frequency : std::sqrt(c / m);
+  double w_before = 0.0, f_before = 0.0;
   RadiationMatrices r;
+  bool evaluated = false;  // r is A(w) of the current w
   for (mode.iterations = 1; mode.iterations <= 50; ++mode.iterations) {
     r = radiation_at(w);
+    evaluated = true;
     // A negative added mass larger than the body's own (a spiky or
     // self-intersecting hull can give one) leaves omega^2 (M + A) = C without
     // a real root here: stop at the last frequency, not converged, rather
     // than carry the square root of a negative number into the next solve.
     const double virtual_mass = m + r.added_mass(dof, dof);
     if (!(virtual_mass > 0.0) || !std::isfinite(virtual_mass)) break;
-    const double next = std::sqrt(c / virtual_mass);
-    const bool done = std::abs(next - w) <= 1e-8 * w;
-    // Under-relaxed: A(omega) falls with omega near heave resonance, which can
-    // make the plain iteration oscillate.
-    w = done ? next : 0.5 * (w + next);
-    if (done) {
+    const double f = std::sqrt(c / virtual_mass) - w;
+    if (std::abs(f) <= 1e-8 * w) {
       mode.converged = true;
       break;
     }
+    double next = w + 0.5 * f;
+    if (mode.iterations > 1 && f != f_before) {
+      const double secant = w - f * (w - w_before) / (f - f_before);
+      if (secant >= 0.5 * w && secant <= 2.0 * w) next = secant;
+    }
+    w_before = w, f_before = f;
+    w = next;
+    evaluated = false;
   }
-  r = radiation_at(w);
+  if (!evaluated) r = radiation_at(w);
   mode.frequency = w;
   mode.period = 2.0 * std::numbers::pi / w;
   mode.added = r.added_mass(dof, dof);
