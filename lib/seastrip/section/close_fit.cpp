@@ -155,6 +155,17 @@ SEASTRIP_VECTOR_CLONES void solve_in_place(SplitMatrix& A, Eigen::MatrixXd& br, 
       xi[i] -= lr[i] * ui + li[i] * ur;
     }
   };
+  // The same for two columns x and y with their scalars u and v.
+  auto update_pair = [](double* __restrict xr, double* __restrict xi, double* __restrict yr, double* __restrict yi,
+                        const double* __restrict lr, const double* __restrict li, double ur, double ui, double vr,
+                        double vi, Index count) {
+    for (Index i = 0; i < count; ++i) {
+      xr[i] -= lr[i] * ur - li[i] * ui;
+      xi[i] -= lr[i] * ui + li[i] * ur;
+      yr[i] -= lr[i] * vr - li[i] * vi;
+      yi[i] -= lr[i] * vi + li[i] * vr;
+    }
+  };
   for (Index k = 0; k < n; ++k) {
     Index pivot = k;
     double best = ar(k, k) * ar(k, k) + ai(k, k) * ai(k, k);
@@ -178,7 +189,12 @@ SEASTRIP_VECTOR_CLONES void solve_in_place(SplitMatrix& A, Eigen::MatrixXd& br, 
       lr[i] = r * inv_r - im * inv_i;
       li[i] = r * inv_i + im * inv_r;
     }
-    for (Index j = k + 1; j < n; ++j) update(ar.col(j).data() + k + 1, ai.col(j).data() + k + 1, lr, li, ar(k, j), ai(k, j), below);
+    // Two columns per pass share the multipliers' loads and the loop's overhead.
+    Index c = k + 1;
+    for (; c + 1 < n; c += 2)
+      update_pair(ar.col(c).data() + k + 1, ai.col(c).data() + k + 1, ar.col(c + 1).data() + k + 1,
+                  ai.col(c + 1).data() + k + 1, lr, li, ar(k, c), ai(k, c), ar(k, c + 1), ai(k, c + 1), below);
+    if (c < n) update(ar.col(c).data() + k + 1, ai.col(c).data() + k + 1, lr, li, ar(k, c), ai(k, c), below);
     for (Index j = 0; j < m; ++j) update(br.col(j).data() + k + 1, bi.col(j).data() + k + 1, lr, li, br(k, j), bi(k, j), below);
   }
   for (Index j = 0; j < m; ++j) {
