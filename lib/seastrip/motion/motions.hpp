@@ -30,8 +30,9 @@ Vector6cd solve_motions(double encounter_frequency, const Matrix6d& mass, const 
                         const Matrix6d& extra_damping, const Matrix6d& stiffness, const Vector6cd& excitation);
 
 // Uncoupled natural frequency of DOF j: omega = sqrt(C_jj / (M_jj + A_jj(omega))),
-// solved by fixed-point iteration on A_jj(omega) (the added mass of a ship
-// changes slowly enough near resonance for it to converge in a few steps),
+// the fixed point found by a damped fixed-point step and then secant steps on
+// A_jj(omega) (each an evaluation of A, i.e. section solves; the added mass of a
+// ship changes slowly enough near resonance for a few to reach 1e-8 relative),
 // and the damping ratio B_jj / (2 sqrt((M_jj + A_jj) C_jj)) there.
 struct NaturalMode {
   int dof = 0;

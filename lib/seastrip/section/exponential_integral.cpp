@@ -4,8 +4,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "seastrip/section/vector_clones.hpp"
@@ -401,7 +401,6 @@ const TileGrid& coarse_grid() {
   static const TileGrid grid(fine_to, coarse_to, 0.35);
   return grid;
 }
-
 
 // H at up to `table_lanes` tabulated points side by side (independent Horner
 // chains hide each other's latency), from z, e^z and u = ln(-z).

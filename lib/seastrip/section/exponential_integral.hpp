@@ -48,12 +48,14 @@ std::complex<double> continued_scaled_exponential_integral_e1(std::complex<doubl
                                                               std::complex<double> log_minus_z);
 
 // The same for many points at once (h[i] for z[i], exp_z[i], log_minus_z[i]; all
-// spans of one length): for |z| <= 12 in the series region the power series of
-// neighbouring points run interleaved, which hides the latency of its serial
-// recurrence; elsewhere on Re z <= 0 with 4.5 <= |z| < 4096, where the point
-// function needs a long series or the continued fraction, Taylor expansions on
-// tiles in ln(-z) (exponential_integral.cpp). Equal to the point function to
-// 3e-14 of the size of H's terms (test_exponential_integral.cpp).
+// spans of one length): the points are sorted by the work they need, and for
+// |z| <= 12 in the series region the power series of points of about the same
+// degree run interleaved, which hides the latency of its serial recurrence;
+// elsewhere on Re z <= 0 with 4.5 <= |z| < 4096, where the point function needs a
+// long series or the continued fraction, Taylor expansions on tiles in ln(-z)
+// (exponential_integral.cpp). Equal to the point function to 3e-14 of the size of
+// H's terms (test_exponential_integral.cpp). Give it many points per call (the
+// close-fit solver gives it thousands): the sort pays for itself over a batch.
 void continued_scaled_exponential_integral_e1(std::span<const std::complex<double>> z,
                                               std::span<const std::complex<double>> exp_z,
                                               std::span<const std::complex<double>> log_minus_z,
