@@ -109,63 +109,24 @@ TEST(Warnings, RepeatsPerFrequencyCollapseWithTheirCountAndRange) {
   EXPECT_EQ(collapse_repeated_warnings(plain), plain);
 }
 
-// The collapse as first written, with std::regex for the three patterns (the
-// library now scans them by hand, for speed): the reference the hand scan must
-// reproduce exactly, character for character.
-std::vector<std::string> collapse_by_regex(const std::vector<std::string>& warnings) {
+// What the collapse reads from a warning, with std::regex for the three patterns
+// as it was first written (the library now scans them by hand, for speed): the
+// reference the hand scan must reproduce exactly, character for character.
+ScannedWarning scan_by_regex(const std::string& w) {
   static const std::regex omega_re(R"(omega = ([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?))");
   static const std::regex strip_re(R"(^strip ([0-9]+) at x = ([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?) m: )");
   static const std::regex number_re(R"([-+]?[0-9]+(?:\.[0-9]*)?(?:[eE][-+]?[0-9]+)?)");
-  struct Family {
-    std::size_t first = 0, count = 0;
-    double omega_min = std::numeric_limits<double>::infinity(), omega_max = -std::numeric_limits<double>::infinity();
-    std::set<int> strips;
-    double x_min = std::numeric_limits<double>::infinity(), x_max = -std::numeric_limits<double>::infinity();
-  };
-  std::vector<std::string> keys(warnings.size());
-  std::map<std::string, Family> families;
-  std::set<std::string> seen;
-  for (std::size_t i = 0; i < warnings.size(); ++i) {
-    const std::string& w = warnings[i];
-    std::smatch omega, strip;
-    if (!std::regex_search(w, omega, omega_re)) continue;
-    std::string body = w;
-    const bool from_strip = std::regex_search(w, strip, strip_re);
-    if (from_strip) body = strip.suffix().str();
-    keys[i] = std::regex_replace(body, number_re, "#");
-    Family& f = families[keys[i]];
-    if (f.count == 0) f.first = i;
-    if (!seen.insert(w).second) continue;
-    ++f.count;
-    const double om = std::stod(omega[1].str());
-    f.omega_min = std::min(f.omega_min, om);
-    f.omega_max = std::max(f.omega_max, om);
-    if (from_strip) {
-      f.strips.insert(std::stoi(strip[1].str()));
-      const double x = std::stod(strip[2].str());
-      f.x_min = std::min(f.x_min, x);
-      f.x_max = std::max(f.x_max, x);
-    }
+  ScannedWarning out;
+  std::smatch omega, strip;
+  if (!std::regex_search(w, omega, omega_re)) return out;
+  out.omega = omega[1].str();
+  std::string body = w;
+  if (std::regex_search(w, strip, strip_re)) {
+    out.strip = strip[1].str();
+    out.x = strip[2].str();
+    body = strip.suffix().str();
   }
-  std::vector<std::string> out;
-  for (std::size_t i = 0; i < warnings.size(); ++i) {
-    if (keys[i].empty()) {
-      out.push_back(warnings[i]);
-      continue;
-    }
-    const Family& f = families.at(keys[i]);
-    if (f.first != i) continue;
-    if (f.count == 1) {
-      out.push_back(warnings[i]);
-      continue;
-    }
-    std::string where;
-    if (!f.strips.empty())
-      where = fmt::format(", at {} strip{} between x = {:.4g} and {:.4g} m", f.strips.size(),
-                          f.strips.size() == 1 ? "" : "s", f.x_min, f.x_max);
-    out.push_back(fmt::format("{} [and {} more like it: {} in all, at omega = {:.4g} to {:.4g} rad/s{}]", warnings[i],
-                              f.count - 1, f.count, f.omega_min, f.omega_max, where));
-  }
+  out.family = std::regex_replace(body, number_re, "#");
   return out;
 }
 
@@ -200,20 +161,25 @@ TEST(Warnings, CollapseScansNumbersAsTheRegexDid) {
     }
     warnings.push_back(std::move(w));
   }
-  // Each warning must parse where the reference does; the numbers picked
-  // include some stod cannot read ("-", "+.e5"), which the reference throws on.
+  // Every field of every warning as the regex reads it; and the collapse of
+  // them all forms families (the numbers picked include some stod cannot read,
+  // "-" and "+.e5", which the collapse throws on: those are left out of it).
   std::vector<std::string> readable;
   for (const std::string& w : warnings) {
+    const ScannedWarning expected = scan_by_regex(w);
+    const ScannedWarning scanned = scan_warning(w);
+    EXPECT_EQ(scanned.omega, expected.omega) << w;
+    EXPECT_EQ(scanned.strip, expected.strip) << w;
+    EXPECT_EQ(scanned.x, expected.x) << w;
+    EXPECT_EQ(scanned.family, expected.family) << w;
     try {
-      collapse_by_regex({w});
+      collapse_repeated_warnings({w});
       readable.push_back(w);
     } catch (const std::exception&) {
     }
   }
   ASSERT_GT(readable.size(), 2000u);
-  const std::vector<std::string> expected = collapse_by_regex(readable);
-  ASSERT_LT(expected.size(), readable.size());  // some families collapsed
-  EXPECT_EQ(collapse_repeated_warnings(readable), expected);
+  ASSERT_LT(collapse_repeated_warnings(readable).size(), readable.size());  // some families collapsed
 }
 
 TEST(Validity, FlagsNameTheLowEncounterFrequencyAndTheShortWaves) {

@@ -112,6 +112,17 @@ std::string numbers_blanked(std::string_view body) {
 
 }  // namespace
 
+ScannedWarning scan_warning(std::string_view w) {
+  ScannedWarning out;
+  const std::optional<std::string_view> omega = omega_of(w);
+  if (!omega) return out;
+  out.omega = std::string(*omega);
+  const std::optional<StripPrefix> strip = strip_prefix_of(w);
+  if (strip) out.strip = std::string(strip->strip), out.x = std::string(strip->x);
+  out.family = numbers_blanked(w.substr(strip ? strip->length : 0));
+  return out;
+}
+
 std::vector<std::string> collapse_repeated_warnings(const std::vector<std::string>& warnings) {
   // A warning is per frequency if it names "omega = <number>"; its family is
   // the sentence with every number blanked and the "strip N at x = X m: "
@@ -127,20 +138,19 @@ std::vector<std::string> collapse_repeated_warnings(const std::vector<std::strin
   std::set<std::string> seen;
   for (std::size_t i = 0; i < warnings.size(); ++i) {
     const std::string& w = warnings[i];
-    const std::optional<std::string_view> omega = omega_of(w);
-    if (!omega) continue;
-    const std::optional<StripPrefix> strip = strip_prefix_of(w);
-    keys[i] = numbers_blanked(std::string_view(w).substr(strip ? strip->length : 0));
+    ScannedWarning scan = scan_warning(w);
+    if (scan.omega.empty()) continue;
+    keys[i] = std::move(scan.family);
     Family& f = families[keys[i]];
     if (f.count == 0) f.first = i;
     if (!seen.insert(w).second) continue;  // the same sentence again: not another occurrence
     ++f.count;
-    const double om = std::stod(std::string(*omega));
+    const double om = std::stod(scan.omega);
     f.omega_min = std::min(f.omega_min, om);
     f.omega_max = std::max(f.omega_max, om);
-    if (strip) {
-      f.strips.insert(std::stoi(std::string(strip->strip)));
-      const double x = std::stod(std::string(strip->x));
+    if (!scan.strip.empty()) {
+      f.strips.insert(std::stoi(scan.strip));
+      const double x = std::stod(scan.x);
       f.x_min = std::min(f.x_min, x);
       f.x_max = std::max(f.x_max, x);
     }

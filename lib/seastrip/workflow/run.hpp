@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "seastrip/drift/mean_drift.hpp"
 #include "seastrip/io/database.hpp"
@@ -43,6 +46,17 @@ struct CaseRun {
 // were and the range of omega and of the strips they came from; every other
 // warning kept as it is, in its place.
 std::vector<std::string> collapse_repeated_warnings(const std::vector<std::string>& warnings);
+
+// What collapse_repeated_warnings reads from one warning (declared for its
+// test): the number after the first "omega = " that has one (empty: not a
+// per-frequency warning), the strip number and x of a "strip N at x = X m: "
+// prefix (empty when there is none), and the family, the sentence after that
+// prefix with every number replaced by '#'.
+struct ScannedWarning {
+  std::string omega, strip, x, family;
+  bool operator==(const ScannedWarning&) const = default;
+};
+ScannedWarning scan_warning(std::string_view warning);
 
 // Called with (done, total) as the frequencies are solved (a progress bar).
 using Progress = SeakeepingProgress;
