@@ -142,12 +142,23 @@ struct SplitMatrix {
 // on |a|^2 and needs neither. Split parts make the rank-1 update four plain real
 // multiply-adds over contiguous columns, which vectorise (interleaved std::complex
 // products do not, and carry the __muldc3 NaN branch).
+//
+// Two elimination steps per pass over the trailing columns (a rank-2 update, as in
+// the blocked forms of the algorithm, Golub & Van Loan sec. 3.2.10): the two
+// pivot columns are eliminated first, then every other column has both steps
+// applied while it is in registers, one load and one store per entry where the
+// step-by-step form has two. The arithmetic is the step-by-step form's, operation
+// for operation (the second step reads the entry the first one left), so the
+// result is the same bit for bit. Deferring the trailing columns' first step past
+// the second pivot's row swap is exact: a swap moves whole rows, multipliers
+// included, and a step acts on each row by itself. The swaps leave out the
+// columns left of the pivot: those hold multipliers no later step reads.
 SEASTRIP_VECTOR_CLONES void solve_in_place(SplitMatrix& A, Eigen::MatrixXd& br, Eigen::MatrixXd& bi) {
   const Index n = A.re.rows(), m = br.cols();
   Eigen::MatrixXd& ar = A.re;
   Eigen::MatrixXd& ai = A.im;
   // x -= l u over a column segment (parts xr, xi, lr, li), u a complex scalar.
-  // (__restrict: the four columns never overlap, which lets the loop vectorise.)
+  // (__restrict: the columns never overlap, which lets the loops vectorise.)
   auto update = [](double* __restrict xr, double* __restrict xi, const double* __restrict lr,
                    const double* __restrict li, double ur, double ui, Index count) {
     for (Index i = 0; i < count; ++i) {
@@ -155,18 +166,48 @@ SEASTRIP_VECTOR_CLONES void solve_in_place(SplitMatrix& A, Eigen::MatrixXd& br, 
       xi[i] -= lr[i] * ui + li[i] * ur;
     }
   };
-  // The same for two columns x and y with their scalars u and v.
-  auto update_pair = [](double* __restrict xr, double* __restrict xi, double* __restrict yr, double* __restrict yi,
-                        const double* __restrict lr, const double* __restrict li, double ur, double ui, double vr,
-                        double vi, Index count) {
+  // The two steps for one column: x -= l u, then x -= l' u' (u' the column's
+  // entry in the second pivot row, after the first step).
+  auto update2 = [](double* __restrict xr, double* __restrict xi, const double* __restrict lr,
+                    const double* __restrict li, const double* __restrict l2r, const double* __restrict l2i,
+                    double ur, double ui, double u2r, double u2i, Index count) {
     for (Index i = 0; i < count; ++i) {
-      xr[i] -= lr[i] * ur - li[i] * ui;
-      xi[i] -= lr[i] * ui + li[i] * ur;
-      yr[i] -= lr[i] * vr - li[i] * vi;
-      yi[i] -= lr[i] * vi + li[i] * vr;
+      const double r = xr[i] - (lr[i] * ur - li[i] * ui);
+      const double im = xi[i] - (lr[i] * ui + li[i] * ur);
+      xr[i] = r - (l2r[i] * u2r - l2i[i] * u2i);
+      xi[i] = im - (l2r[i] * u2i + l2i[i] * u2r);
     }
   };
-  for (Index k = 0; k < n; ++k) {
+  // The same for two columns x and y (second-row entries v, v'), which share the
+  // multipliers' loads.
+  auto update2_pair = [](double* __restrict xr, double* __restrict xi, double* __restrict yr, double* __restrict yi,
+                         const double* __restrict lr, const double* __restrict li, const double* __restrict l2r,
+                         const double* __restrict l2i, const double (&u)[4], const double (&v)[4], Index count) {
+    for (Index i = 0; i < count; ++i) {
+      const double xr1 = xr[i] - (lr[i] * u[0] - li[i] * u[1]);
+      const double xi1 = xi[i] - (lr[i] * u[1] + li[i] * u[0]);
+      const double yr1 = yr[i] - (lr[i] * v[0] - li[i] * v[1]);
+      const double yi1 = yi[i] - (lr[i] * v[1] + li[i] * v[0]);
+      xr[i] = xr1 - (l2r[i] * u[2] - l2i[i] * u[3]);
+      xi[i] = xi1 - (l2r[i] * u[3] + l2i[i] * u[2]);
+      yr[i] = yr1 - (l2r[i] * v[2] - l2i[i] * v[3]);
+      yi[i] = yi1 - (l2r[i] * v[3] + l2i[i] * v[2]);
+    }
+  };
+  // Row k (from column `from` on) swapped with row p, in A and B.
+  auto swap_rows = [&](Index k, Index p, Index from) {
+    if (p == k) return;
+    for (Index c = from; c < n; ++c) {
+      std::swap(ar(k, c), ar(p, c));
+      std::swap(ai(k, c), ai(p, c));
+    }
+    br.row(k).swap(br.row(p));
+    bi.row(k).swap(bi.row(p));
+  };
+  // Step k's pivot (the largest |a_ik|^2, i >= k) brought to row k (the row
+  // swapped from column `from` on), and its multipliers l_ik = a_ik / a_kk
+  // written over column k below the diagonal.
+  auto pivot_and_multipliers = [&](Index k, Index from) {
     Index pivot = k;
     double best = ar(k, k) * ar(k, k) + ai(k, k) * ai(k, k);
     for (Index i = k + 1; i < n; ++i) {
@@ -174,33 +215,60 @@ SEASTRIP_VECTOR_CLONES void solve_in_place(SplitMatrix& A, Eigen::MatrixXd& br, 
       if (size > best) best = size, pivot = i;
     }
     if (!(best > 0.0)) throw Error("close-fit: singular influence matrix");
-    if (pivot != k) {
-      ar.row(k).swap(ar.row(pivot));
-      ai.row(k).swap(ai.row(pivot));
-      br.row(k).swap(br.row(pivot));
-      bi.row(k).swap(bi.row(pivot));
-    }
+    swap_rows(k, pivot, from);
     const double inv_r = ar(k, k) / best, inv_i = -ai(k, k) / best;
-    const Index below = n - k - 1;
-    double* lr = ar.col(k).data() + k + 1;  // the multipliers, in place
+    double* lr = ar.col(k).data() + k + 1;
     double* li = ai.col(k).data() + k + 1;
-    for (Index i = 0; i < below; ++i) {
+    for (Index i = 0; i < n - k - 1; ++i) {
       const double r = lr[i], im = li[i];
       lr[i] = r * inv_r - im * inv_i;
       li[i] = r * inv_i + im * inv_r;
     }
-    // Two columns per pass share the multipliers' loads and the loop's overhead.
-    Index c = k + 1;
+  };
+  // Column (xr, xi) of A or B through steps k and k + 1 (rows k + 1 on): its
+  // entries in the two pivot rows (the second after the first step: U's, final)
+  // as u = (Re, Im, Re', Im').
+  auto pivot_row_entries = [&](double* xr, double* xi, Index k, double (&u)[4]) {
+    const double lr = ar(k + 1, k), li = ai(k + 1, k);
+    u[0] = xr[k], u[1] = xi[k];
+    xr[k + 1] -= lr * u[0] - li * u[1];
+    xi[k + 1] -= lr * u[1] + li * u[0];
+    u[2] = xr[k + 1], u[3] = xi[k + 1];
+  };
+  auto eliminate_column2 = [&](double* xr, double* xi, Index k) {
+    double u[4];
+    pivot_row_entries(xr, xi, k, u);
+    update2(xr + k + 2, xi + k + 2, ar.col(k).data() + k + 2, ai.col(k).data() + k + 2, ar.col(k + 1).data() + k + 2,
+            ai.col(k + 1).data() + k + 2, u[0], u[1], u[2], u[3], n - k - 2);
+  };
+  auto eliminate_columns2 = [&](double* xr, double* xi, double* yr, double* yi, Index k) {
+    double u[4], v[4];
+    pivot_row_entries(xr, xi, k, u);
+    pivot_row_entries(yr, yi, k, v);
+    update2_pair(xr + k + 2, xi + k + 2, yr + k + 2, yi + k + 2, ar.col(k).data() + k + 2, ai.col(k).data() + k + 2,
+                 ar.col(k + 1).data() + k + 2, ai.col(k + 1).data() + k + 2, u, v, n - k - 2);
+  };
+  Index k = 0;
+  for (; k + 1 < n; k += 2) {
+    pivot_and_multipliers(k, k);
+    update(ar.col(k + 1).data() + k + 1, ai.col(k + 1).data() + k + 1, ar.col(k).data() + k + 1,
+           ai.col(k).data() + k + 1, ar(k, k + 1), ai(k, k + 1), n - k - 1);
+    // (Row k + 1's swap moves column k's multipliers with it, which the trailing
+    // columns' deferred first step reads.)
+    pivot_and_multipliers(k + 1, k);
+    Index c = k + 2;
     for (; c + 1 < n; c += 2)
-      update_pair(ar.col(c).data() + k + 1, ai.col(c).data() + k + 1, ar.col(c + 1).data() + k + 1,
-                  ai.col(c + 1).data() + k + 1, lr, li, ar(k, c), ai(k, c), ar(k, c + 1), ai(k, c + 1), below);
-    if (c < n) update(ar.col(c).data() + k + 1, ai.col(c).data() + k + 1, lr, li, ar(k, c), ai(k, c), below);
-    for (Index j = 0; j < m; ++j) update(br.col(j).data() + k + 1, bi.col(j).data() + k + 1, lr, li, br(k, j), bi(k, j), below);
+      eliminate_columns2(ar.col(c).data(), ai.col(c).data(), ar.col(c + 1).data(), ai.col(c + 1).data(), k);
+    if (c < n) eliminate_column2(ar.col(c).data(), ai.col(c).data(), k);
+    for (Index j = 0; j < m; ++j) eliminate_column2(br.col(j).data(), bi.col(j).data(), k);
+  }
+  if (k < n) {  // odd n: the last step alone (no trailing columns of A)
+    pivot_and_multipliers(k, k);
   }
   for (Index j = 0; j < m; ++j) {
     double* xr = br.col(j).data();
     double* xi = bi.col(j).data();
-    for (Index k = n - 1; k >= 0; --k) {
+    for (k = n - 1; k >= 0; --k) {
       const double d = ar(k, k) * ar(k, k) + ai(k, k) * ai(k, k);
       const double inv_r = ar(k, k) / d, inv_i = -ai(k, k) / d;
       const double r = xr[k], im = xi[k];
