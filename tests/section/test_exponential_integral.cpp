@@ -146,9 +146,9 @@ TEST(ExponentialIntegral, BatchContinuedScaledE1MatchesQuadrature) {
       z.push_back(std::polar(r, arg));
     }
   }
-  std::vector<cd> exp_z, log_minus_z, h(z.size());
+  std::vector<cd> exp_z, log_minus_z, h(z.size()), phi(z.size());
   for (const cd& x : z) exp_z.push_back(std::exp(x)), log_minus_z.push_back(std::log(-x));
-  seastrip::continued_scaled_exponential_integral_e1(z, exp_z, log_minus_z, h);
+  seastrip::continued_scaled_exponential_integral_e1(z, exp_z, log_minus_z, h, phi);
   double worst = 0.0;
   for (std::size_t i = 0; i < z.size(); ++i) {
     const double sgn = std::signbit(z[i].imag()) ? -1.0 : 1.0;
@@ -156,6 +156,8 @@ TEST(ExponentialIntegral, BatchContinuedScaledE1MatchesQuadrature) {
     const double err = relative_error(h[i], reference);
     worst = std::max(worst, err);
     EXPECT_LT(err, 1e-13) << "batch, z = " << z[i];
+    // Phi exactly H + ln(-z), on the short series's and the tables' paths alike.
+    EXPECT_EQ(phi[i], h[i] + log_minus_z[i]) << "batch Phi, z = " << z[i];
     // The point function agrees with the batch.
     EXPECT_LT(relative_error(seastrip::continued_scaled_exponential_integral_e1(z[i], exp_z[i], log_minus_z[i]), reference), 1e-13)
         << "point, z = " << z[i];
@@ -189,9 +191,9 @@ TEST(ExponentialIntegral, TabulatedBatchEqualsThePointFunction) {
       z.push_back(std::polar(r, std::min(arg, 1.5 * pi)));
     }
   }
-  std::vector<cd> exp_z, log_minus_z, h(z.size());
+  std::vector<cd> exp_z, log_minus_z, h(z.size()), phi(z.size());
   for (const cd& x : z) exp_z.push_back(std::exp(x)), log_minus_z.push_back(std::log(-x));
-  seastrip::continued_scaled_exponential_integral_e1(z, exp_z, log_minus_z, h);
+  seastrip::continued_scaled_exponential_integral_e1(z, exp_z, log_minus_z, h, phi);
   double worst = 0.0;
   cd worst_z;
   for (std::size_t i = 0; i < z.size(); ++i) {

@@ -361,13 +361,13 @@ template <int Images>
 // end q: v = K ((z + zeta) + i (y - eta)), e^v as the product of the point's and
 // the end's factors e^{K (z + i y)} e^{K (zeta - i eta)} (both of modulus <= 1;
 // one complex exponential per point instead of one per pair), and
-// ln(-v) = ln K + ln(-w) from the geometry's ln(-w).
+// ln(-v) = ln K + ln(-w) from the geometry's ln(-w). Returns how many v are 0.
 struct WaveArguments {
   Point2 p;
   cd field_factor;
   double K, log_K;
 };
-SEASTRIP_VECTOR_CLONES void wave_arguments(const WaveArguments& args, const double* __restrict end_y,
+SEASTRIP_VECTOR_CLONES std::size_t wave_arguments(const WaveArguments& args, const double* __restrict end_y,
                                            const double* __restrict end_z, const double* __restrict factor_re,
                                            const double* __restrict factor_im, const cd* __restrict log_minus_w,
                                            std::size_t count, cd* __restrict v, cd* __restrict exp_v,
@@ -378,17 +378,21 @@ SEASTRIP_VECTOR_CLONES void wave_arguments(const WaveArguments& args, const doub
   double* __restrict v_parts = reinterpret_cast<double*>(v);
   double* __restrict exp_parts = reinterpret_cast<double*>(exp_v);
   double* __restrict log_parts = reinterpret_cast<double*>(log_minus_v);
+  std::size_t zeros = 0;
 #pragma GCC ivdep
   for (std::size_t e = 0; e < count; ++e) {
     // (+ 0.0: a real part -0 -> +0, see green_function.cpp)
-    v_parts[2 * e] = K * (pz + end_z[e]) + 0.0;
-    v_parts[2 * e + 1] = K * (py - end_y[e]);
+    const double vr = K * (pz + end_z[e]) + 0.0, vi = K * (py - end_y[e]);
+    v_parts[2 * e] = vr;
+    v_parts[2 * e + 1] = vi;
+    zeros += (vr == 0.0) & (vi == 0.0);
     // (the product of the factors without the __muldc3 branch)
     exp_parts[2 * e] = fr * factor_re[e] - fi * factor_im[e];
     exp_parts[2 * e + 1] = fr * factor_im[e] + fi * factor_re[e];
     log_parts[2 * e] = log_K + lw[2 * e];
     log_parts[2 * e + 1] = lw[2 * e + 1];
   }
+  return zeros;
 }
 
 // Compiled for the vector extensions (the loop over the panels vectorises).
@@ -1310,6 +1314,7 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
                                       buffer(4), buffer(5), buffer(6), buffer(7)};
   for (Index f0 = 0; f0 < P; f0 += block_rows) {
     const Index f1 = std::min(P, f0 + block_rows);
+    std::size_t zero_arguments = 0;  // of the block's v
     for (Index f = f0; f < f1; ++f) {
       const Point2& p = sec.mid_[static_cast<std::size_t>(f)];
       // (log_minus_w_ holds both images of f one after the other, as v does.)
@@ -1319,20 +1324,20 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
         const Point2 pm = m == 0 ? p : mirror(p);
         const std::size_t at = row_base + static_cast<std::size_t>(m) * n_ends;
         const WaveArguments args{pm, std::exp(K * cd(pm.z(), pm.y())), K, log_K};
-        wave_arguments(args, end_y.data(), end_z.data(), end_factor_re.data(), end_factor_im.data(),
-                       log_minus_w + static_cast<std::size_t>(m) * n_ends, n_ends, v.data() + at, exp_v.data() + at,
-                       log_minus_v.data() + at);
+        zero_arguments += wave_arguments(args, end_y.data(), end_z.data(), end_factor_re.data(),
+                                         end_factor_im.data(), log_minus_w + static_cast<std::size_t>(m) * n_ends,
+                                         n_ends, v.data() + at, exp_v.data() + at, log_minus_v.data() + at);
       }
     }
     const std::size_t count = static_cast<std::size_t>(f1 - f0) * per_row;
+    // H and Phi = H + ln(-v) (green_function.hpp).
     continued_scaled_exponential_integral_e1(std::span<const cd>(v.data(), count),
                                              std::span<const cd>(exp_v.data(), count),
                                              std::span<const cd>(log_minus_v.data(), count),
-                                             std::span<cd>(h.data(), count));
-    // Phi = H + ln(-v) (green_function.hpp); v = 0 (a field point on a panel end of
-    // the waterplane) never occurs for midpoints, but is taken care of.
-    for (std::size_t i = 0; i < count; ++i) phi[i] = h[i] + log_minus_v[i];
-    for (std::size_t i = 0; i < count; ++i) {
+                                             std::span<cd>(h.data(), count), std::span<cd>(phi.data(), count));
+    // v = 0 (a field point on a panel end of the waterplane) never occurs for
+    // midpoints, but is taken care of.
+    for (std::size_t i = 0; zero_arguments > 0 && i < count; ++i) {
       if (v[i] != cd(0.0, 0.0)) continue;
       const WaveEndpoint end = wave_endpoint(v[i], exp_v[i]);
       h[i] = end.h;

@@ -474,7 +474,7 @@ SEASTRIP_VECTOR_CLONES void classify(const double* __restrict z_parts, std::int3
 }  // namespace
 
 void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<const cd> exp_z,
-                                              std::span<const cd> log_minus_z, std::span<cd> h) {
+                                              std::span<const cd> log_minus_z, std::span<cd> h, std::span<cd> phi) {
   // The points sorted by path (a counting sort): the short series in groups of
   // `lanes` of about equal degree, the tables and the longer series in groups of
   // their own lanes, the rest one by one.
@@ -503,6 +503,7 @@ void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<c
       const std::size_t i = order[g + l];
       const cd a = exp_z[i], b = euler_gamma + log_minus_z[i] + sum[l];
       h[i] = {a.imag() * b.imag() - a.real() * b.real(), -(a.real() * b.imag() + a.imag() * b.real())};  // -a b
+      phi[i] = h[i] + log_minus_z[i];
     }
   }
   // Tabulated points (|z| >= 4.5 but for the short series).
@@ -514,7 +515,11 @@ void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<c
       table_z[l] = z[i], table_exp[l] = exp_z[i], table_u[l] = log_minus_z[i];
     }
     tabulated_h(table_z, table_exp, table_u, table_h, count);
-    for (std::size_t l = 0; l < count; ++l) h[order[g + l]] = table_h[l];
+    for (std::size_t l = 0; l < count; ++l) {
+      const std::size_t i = order[g + l];
+      h[i] = table_h[l];
+      phi[i] = table_h[l] + table_u[l];
+    }
   }
   // The longer series (goertzel_radius < |z| <= asymptotic_radius), each value as
   // the point function gives it.
@@ -526,11 +531,13 @@ void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<c
     for (std::size_t l = 0; l < count; ++l) {
       const std::size_t i = order[g + l];
       h[i] = -exp_z[i] * (euler_gamma + log_minus_z[i] + long_sum[l]);
+      phi[i] = h[i] + log_minus_z[i];
     }
   }
   for (std::size_t g = long_end; g < n; ++g) {
     const std::size_t i = order[g];
     h[i] = continued_scaled_exponential_integral_e1(z[i], exp_z[i], log_minus_z[i]);
+    phi[i] = h[i] + log_minus_z[i];
   }
 }
 

@@ -56,9 +56,11 @@ std::complex<double> continued_scaled_exponential_integral_e1(std::complex<doubl
 // (exponential_integral.cpp). Equal to the point function to 3e-14 of the size of
 // H's terms (test_exponential_integral.cpp). Give it many points per call (the
 // close-fit solver gives it thousands): the sort pays for itself over a batch.
+// phi[i] = h[i] + log_minus_z[i] as well, the Green function's Phi (green_function.hpp),
+// written where h[i] is (one pass over the arrays fewer for the caller).
 void continued_scaled_exponential_integral_e1(std::span<const std::complex<double>> z,
                                               std::span<const std::complex<double>> exp_z,
                                               std::span<const std::complex<double>> log_minus_z,
-                                              std::span<std::complex<double>> h);
+                                              std::span<std::complex<double>> h, std::span<std::complex<double>> phi);
 
 }  // namespace seastrip
