@@ -207,7 +207,7 @@ SEASTRIP_VECTOR_CLONES void solve_in_place(SplitMatrix& A, Eigen::MatrixXd& br, 
   // Step k's pivot (the largest |a_ik|^2, i >= k) brought to row k (the row
   // swapped from column `from` on), and its multipliers l_ik = a_ik / a_kk
   // written over column k below the diagonal.
-  auto pivot_and_multipliers = [&](Index k, Index from) {
+  auto pivot_and_multipliers = [&](Index k, Index from) __attribute__((always_inline)) {
     Index pivot = k;
     double best = ar(k, k) * ar(k, k) + ai(k, k) * ai(k, k);
     for (Index i = k + 1; i < n; ++i) {
