@@ -1320,10 +1320,13 @@ std::unique_ptr<CloseFitSolution> CloseFit::solve_panelled(std::shared_ptr<const
       // (log_minus_w_ holds both images of f one after the other, as v does.)
       const std::size_t row_base = static_cast<std::size_t>(f - f0) * per_row;
       const cd* log_minus_w = sec.log_minus_w_.data() + static_cast<std::size_t>(f) * per_row;
+      // (The mirror's factor e^{K (z - i y)} is the conjugate of the point's:
+      // cos and sin of -K y are those of K y, the sine negated.)
+      const cd field_factor = std::exp(K * cd(p.z(), p.y()));
       for (int m = 0; m < images; ++m) {
         const Point2 pm = m == 0 ? p : mirror(p);
         const std::size_t at = row_base + static_cast<std::size_t>(m) * n_ends;
-        const WaveArguments args{pm, std::exp(K * cd(pm.z(), pm.y())), K, log_K};
+        const WaveArguments args{pm, m == 0 ? field_factor : std::conj(field_factor), K, log_K};
         zero_arguments += wave_arguments(args, end_y.data(), end_z.data(), end_factor_re.data(),
                                          end_factor_im.data(), log_minus_w + static_cast<std::size_t>(m) * n_ends,
                                          n_ends, v.data() + at, exp_v.data() + at, log_minus_v.data() + at);
