@@ -391,52 +391,64 @@ struct TileGrid {
 };
 
 // The two grids, made at first use (thread-safe static initialisation): 390
-// tiles, 80 kB, about 10^4 point evaluations.
+// tiles, 80 kB, about 10^4 point evaluations; and their coefficients in one flat
+// array of doubles (the fine grid's, then the coarse grid's; real and imaginary
+// parts in turn), which the vectorised Horner below reads by index.
 constexpr double fine_to = 64.0, coarse_to = 4096.0;
-const TileGrid& fine_grid() {
-  static const TileGrid grid(table_min_modulus, fine_to, 0.125);
-  return grid;
-}
-const TileGrid& coarse_grid() {
-  static const TileGrid grid(fine_to, coarse_to, 0.35);
-  return grid;
+struct TileTables {
+  TileGrid fine{table_min_modulus, fine_to, 0.125}, coarse{fine_to, coarse_to, 0.35};
+  std::vector<double> flat;
+  TileTables() {
+    for (const TileGrid* g : {&fine, &coarse})
+      for (const cd& c : g->coefficients) flat.push_back(c.real()), flat.push_back(c.imag());
+  }
+};
+const TileTables& tile_tables() {
+  static const TileTables tables;
+  return tables;
 }
 
-// H at up to `table_lanes` tabulated points side by side (independent Horner
-// chains hide each other's latency), from z, e^z and u = ln(-z).
-constexpr std::size_t table_lanes = 4;
-void tabulated_h(const cd* z, const cd* exp_z, const cd* u, cd* h, std::size_t count) {
-  const TileGrid& fine = fine_grid();
-  const TileGrid& coarse = coarse_grid();
-  const cd* c[table_lanes];
-  double tr[table_lanes], ti[table_lanes], pr[table_lanes], qi[table_lanes];
-  bool lower[table_lanes];
+// H at up to `table_lanes` tabulated points side by side, from z, e^z and
+// u = ln(-z) given as parts (re, im, re, im, ...): each lane's tile found, then one
+// Horner chain per lane, the lanes in vector registers (the coefficients
+// gathered by index), which hides the chains' latency.
+constexpr std::size_t table_lanes = 16;
+SEASTRIP_VECTOR_CLONES void tabulated_h(const double* __restrict z, const double* __restrict exp_z,
+                                        const double* __restrict u, double* __restrict h, const double* __restrict flat,
+                                        const TileGrid& fine, const TileGrid& coarse) {
+  constexpr int stride = 2 * (tile_degree + 1);  // doubles per tile
+  const int coarse_first = fine.n_re * fine.n_im;  // the coarse grid's first tile in `flat`
+  std::int32_t base[table_lanes];
+  double tr[table_lanes], ti[table_lanes], pr[table_lanes], qi[table_lanes], sgn[table_lanes];
   for (std::size_t l = 0; l < table_lanes; ++l) {
-    const std::size_t k = l < count ? l : 0;  // idle lanes repeat the first point
-    lower[l] = std::signbit(z[k].imag() + 0.0);
-    const double ur = u[k].real(), ui = lower[l] ? -u[k].imag() : u[k].imag();  // Im u <= 0 (upper half)
-    const TileGrid& g = ur < fine.re_end() ? fine : coarse;
-    const int i = std::clamp(static_cast<int>((ur - g.re0) / g.step_re), 0, g.n_re - 1);
-    const int j = std::clamp(static_cast<int>((ui + 0.5 * std::numbers::pi) / g.step_im), 0, g.n_im - 1);
-    const cd u0 = g.centre(i, j);
-    tr[l] = ur - u0.real();
-    ti[l] = ui - u0.imag();
-    c[l] = &g.coefficients[static_cast<std::size_t>((i * g.n_im + j) * (tile_degree + 1))];
-    pr[l] = c[l][tile_degree].real();
-    qi[l] = c[l][tile_degree].imag();
+    const bool lower = std::signbit(z[2 * l + 1] + 0.0);
+    sgn[l] = lower ? -1.0 : 1.0;
+    const double ur = u[2 * l], ui = lower ? -u[2 * l + 1] : u[2 * l + 1];  // Im u <= 0 (upper half)
+    const bool in_fine = ur < fine.re_end();
+    const double re0 = in_fine ? fine.re0 : coarse.re0, step_re = in_fine ? fine.step_re : coarse.step_re;
+    const double step_im = in_fine ? fine.step_im : coarse.step_im;
+    const int n_re = in_fine ? fine.n_re : coarse.n_re, n_im = in_fine ? fine.n_im : coarse.n_im;
+    const int i = std::clamp(static_cast<int>((ur - re0) / step_re), 0, n_re - 1);
+    const int j = std::clamp(static_cast<int>((ui + 0.5 * std::numbers::pi) / step_im), 0, n_im - 1);
+    // (TileGrid::centre, written out)
+    tr[l] = ur - (re0 + (i + 0.5) * step_re);
+    ti[l] = ui - (-0.5 * std::numbers::pi + (j + 0.5) * step_im);
+    base[l] = ((in_fine ? 0 : coarse_first) + i * n_im + j) * stride;
+    pr[l] = flat[base[l] + 2 * tile_degree];
+    qi[l] = flat[base[l] + 2 * tile_degree + 1];
   }
   for (int k = tile_degree - 1; k >= 0; --k) {
     for (std::size_t l = 0; l < table_lanes; ++l) {
-      const double r = pr[l] * tr[l] - qi[l] * ti[l] + c[l][k].real();
-      qi[l] = pr[l] * ti[l] + qi[l] * tr[l] + c[l][k].imag();
+      const double r = pr[l] * tr[l] - qi[l] * ti[l] + flat[base[l] + 2 * k];
+      qi[l] = pr[l] * ti[l] + qi[l] * tr[l] + flat[base[l] + 2 * k + 1];
       pr[l] = r;
     }
   }
-  for (std::size_t l = 0; l < count; ++l) {
+  for (std::size_t l = 0; l < table_lanes; ++l) {
     // Upper half: H = S + i pi e^z; lower: H = conj S(conj u) - i pi e^z.
-    const cd S = lower[l] ? cd(pr[l], -qi[l]) : cd(pr[l], qi[l]);
-    const double sgn = lower[l] ? -1.0 : 1.0;
-    h[l] = {S.real() - sgn * std::numbers::pi * exp_z[l].imag(), S.imag() + sgn * std::numbers::pi * exp_z[l].real()};
+    const double s_im = sgn[l] < 0.0 ? -qi[l] : qi[l];
+    h[2 * l] = pr[l] - sgn[l] * std::numbers::pi * exp_z[2 * l + 1];
+    h[2 * l + 1] = s_im + sgn[l] * std::numbers::pi * exp_z[2 * l];
   }
 }
 
@@ -506,15 +518,19 @@ void continued_scaled_exponential_integral_e1(std::span<const cd> z, std::span<c
       phi[i] = h[i] + log_minus_z[i];
     }
   }
-  // Tabulated points (|z| >= 4.5 but for the short series).
+  // Tabulated points (|z| >= 4.5 but for the short series); idle lanes repeat
+  // the group's first point.
+  const TileTables& tables = tile_tables();
   cd table_z[table_lanes], table_exp[table_lanes], table_u[table_lanes], table_h[table_lanes];
   for (std::size_t g = series_end; g < table_end; g += table_lanes) {
     const std::size_t count = std::min(table_lanes, table_end - g);
-    for (std::size_t l = 0; l < count; ++l) {
-      const std::size_t i = order[g + l];
+    for (std::size_t l = 0; l < table_lanes; ++l) {
+      const std::size_t i = order[g + (l < count ? l : 0)];
       table_z[l] = z[i], table_exp[l] = exp_z[i], table_u[l] = log_minus_z[i];
     }
-    tabulated_h(table_z, table_exp, table_u, table_h, count);
+    tabulated_h(reinterpret_cast<const double*>(table_z), reinterpret_cast<const double*>(table_exp),
+                reinterpret_cast<const double*>(table_u), reinterpret_cast<double*>(table_h), tables.flat.data(),
+                tables.fine, tables.coarse);
     for (std::size_t l = 0; l < count; ++l) {
       const std::size_t i = order[g + l];
       h[i] = table_h[l];
