@@ -1594,23 +1594,46 @@ SectionWaveForce CloseFitSolution::wave_force_at_speed(double heading_rad, doubl
   SectionWaveForce force;
   const Index N = sec.body_panels();
   const int images = sec.mirrored() ? 2 : 1;
+  // The panel integrals of e^alpha, alpha = k z - i s k_y y (y -> s y on the
+  // starboard mirror), from e^alpha at the panel ends (panel_exponential): one
+  // exponential and one sine-cosine pair per end, shared by the two panels that
+  // meet there and by both images (whose phases are conjugate), instead of two
+  // complex exponentials per panel and image. In finite depth also
+  // e^{-2kh} e^{-kz} with the same phase, as one exponent: apart, e^{-kz}
+  // overflows and e^{-2kh} underflows (0 * inf) for short incident waves
+  // (omega_0 >> omega_e at speed). Every end value has modulus <= 1 (z <= 0 on the
+  // body, z > -h), so neither form overflows.
+  const double shift = -2.0 * k * depth_;
+  const std::size_t n_ends = sec.ends_.size();
+  std::vector<cd> end_value(static_cast<std::size_t>(images) * n_ends), end_value_deep(finite ? end_value.size() : 0);
+  for (std::size_t e = 0; e < n_ends; ++e) {
+    const Point2& q = sec.ends_[e];
+    const cd phase = std::polar(1.0, -ky * q.y());  // e^{-i k_y y}
+    const double decay = std::exp(k * q.z());
+    end_value[e] = decay * phase;
+    if (images == 2) end_value[n_ends + e] = decay * std::conj(phase);
+    if (finite) {
+      const double rise = std::exp(shift - k * q.z());
+      end_value_deep[e] = rise * phase;
+      if (images == 2) end_value_deep[n_ends + e] = rise * std::conj(phase);
+    }
+  }
   for (Index i = 0; i < N; ++i) {
     const auto& pe = sec.panel_end_[static_cast<std::size_t>(i)];
     const Point2& n = sec.normal_[static_cast<std::size_t>(i)];
     const Point2& mid = sec.mid_[static_cast<std::size_t>(i)];
     for (int m = 0; m < images; ++m) {
       const double s = m == 0 ? 1.0 : -1.0;  // y -> s y on the starboard mirror
+      const auto ia = static_cast<std::size_t>(pe[0]) + static_cast<std::size_t>(m) * n_ends;
+      const auto ib = static_cast<std::size_t>(pe[1]) + static_cast<std::size_t>(m) * n_ends;
       const Point2& a = sec.ends_[static_cast<std::size_t>(pe[0])];
       const Point2& b = sec.ends_[static_cast<std::size_t>(pe[1])];
       const double L = sec.length_[static_cast<std::size_t>(i)];
-      const cd E = segment_exponential_integral(cd(k * a.z(), -ky * s * a.y()), cd(k * b.z(), -ky * s * b.y()), L);
+      const double dy = -ky * s * (b.y() - a.y());  // Im of alpha_b - alpha_a
+      const cd E = panel_exponential(end_value[ia], end_value[ib], cd(k * (b.z() - a.z()), dy), L);
       cd pressure = E, vertical = E;  // int cosh k(z+h)/cosh kh e^{-i k_y y}, the same with sinh
       if (finite) {
-        // e^{-2kh} e^{-kz} as one exponent: apart, e^{-kz} overflows and e^{-2kh}
-        // underflows (0 * inf) for short incident waves (omega_0 >> omega_e at speed).
-        const double shift = -2.0 * k * depth_;
-        const cd Ed = segment_exponential_integral(cd(shift - k * a.z(), -ky * s * a.y()),
-                                                   cd(shift - k * b.z(), -ky * s * b.y()), L);
+        const cd Ed = panel_exponential(end_value_deep[ia], end_value_deep[ib], cd(-k * (b.z() - a.z()), dy), L);
         pressure = (E + Ed) * normalise;
         vertical = (E - Ed) * normalise;
       }
