@@ -135,7 +135,7 @@ struct SplitMatrix {
 };
 
 // Solves A X = B (A destroyed, B overwritten by X): Gaussian elimination with
-// partial pivoting (Golub & Van Loan, Matrix Computations, alg. 3.4.1) on the real
+// partial pivoting (docs/references.md#golubvanloan2013, ch. 3) on the real
 // and imaginary parts held apart. Why not Eigen::PartialPivLU: at the P ~ 20..80
 // unknowns of a section it spends as long as the elimination on std::abs (hypot)
 // for the matrix 1-norm it keeps for rcond() and for the pivot search; this pivots
@@ -143,11 +143,11 @@ struct SplitMatrix {
 // multiply-adds over contiguous columns, which vectorise (interleaved std::complex
 // products do not, and carry the __muldc3 NaN branch).
 //
-// Two elimination steps per pass over the trailing columns (a rank-2 update, as in
-// the blocked forms of the algorithm, Golub & Van Loan sec. 3.2.10): the two
-// pivot columns are eliminated first, then every other column has both steps
-// applied while it is in registers, one load and one store per entry where the
-// step-by-step form has two. The arithmetic is the step-by-step form's, operation
+// Two elimination steps per pass over the trailing columns (a rank-2 update, as
+// in the algorithm's block forms, the same chapter): the two pivot columns are
+// eliminated first, then every other column has both steps applied while it is
+// in registers, one load and one store per entry where the step-by-step form
+// has two. The arithmetic is the step-by-step form's, operation
 // for operation (the second step reads the entry the first one left), so the
 // result is the same bit for bit. Deferring the trailing columns' first step past
 // the second pivot's row swap is exact: a swap moves whole rows, multipliers
