@@ -418,22 +418,30 @@ SEASTRIP_VECTOR_CLONES void tabulated_h(const double* __restrict z, const double
                                         const TileGrid& fine, const TileGrid& coarse) {
   constexpr int stride = 2 * (tile_degree + 1);  // doubles per tile
   const int coarse_first = fine.n_re * fine.n_im;  // the coarse grid's first tile in `flat`
+  // (The grids' constants as plain scalars and the tile search as selects, min
+  // and max: the form of the loop GCC 12 vectorises.)
+  const double fine_end = fine.re_end(), fine_re0 = fine.re0, coarse_re0 = coarse.re0;
+  const double fine_step_re = fine.step_re, coarse_step_re = coarse.step_re;
+  const double fine_step_im = fine.step_im, coarse_step_im = coarse.step_im;
+  const int fine_n_re = fine.n_re, coarse_n_re = coarse.n_re, fine_n_im = fine.n_im, coarse_n_im = coarse.n_im;
   std::int32_t base[table_lanes];
   double tr[table_lanes], ti[table_lanes], pr[table_lanes], qi[table_lanes], sgn[table_lanes];
   for (std::size_t l = 0; l < table_lanes; ++l) {
-    const bool lower = std::signbit(z[2 * l + 1] + 0.0);
+    const bool lower = z[2 * l + 1] + 0.0 < 0.0;  // signbit of Im z, -0 taken as +0
     sgn[l] = lower ? -1.0 : 1.0;
     const double ur = u[2 * l], ui = lower ? -u[2 * l + 1] : u[2 * l + 1];  // Im u <= 0 (upper half)
-    const bool in_fine = ur < fine.re_end();
-    const double re0 = in_fine ? fine.re0 : coarse.re0, step_re = in_fine ? fine.step_re : coarse.step_re;
-    const double step_im = in_fine ? fine.step_im : coarse.step_im;
-    const int n_re = in_fine ? fine.n_re : coarse.n_re, n_im = in_fine ? fine.n_im : coarse.n_im;
-    const int i = std::clamp(static_cast<int>((ur - re0) / step_re), 0, n_re - 1);
-    const int j = std::clamp(static_cast<int>((ui + 0.5 * std::numbers::pi) / step_im), 0, n_im - 1);
+    const bool in_fine = ur < fine_end;
+    const double re0 = in_fine ? fine_re0 : coarse_re0, step_re = in_fine ? fine_step_re : coarse_step_re;
+    const double step_im = in_fine ? fine_step_im : coarse_step_im;
+    const int n_re = in_fine ? fine_n_re : coarse_n_re, n_im = in_fine ? fine_n_im : coarse_n_im;
+    const int i = std::min(std::max(static_cast<int>((ur - re0) / step_re), 0), n_re - 1);
+    const int j = std::min(std::max(static_cast<int>((ui + 0.5 * std::numbers::pi) / step_im), 0), n_im - 1);
     // (TileGrid::centre, written out)
     tr[l] = ur - (re0 + (i + 0.5) * step_re);
     ti[l] = ui - (-0.5 * std::numbers::pi + (j + 0.5) * step_im);
     base[l] = ((in_fine ? 0 : coarse_first) + i * n_im + j) * stride;
+  }
+  for (std::size_t l = 0; l < table_lanes; ++l) {
     pr[l] = flat[base[l] + 2 * tile_degree];
     qi[l] = flat[base[l] + 2 * tile_degree + 1];
   }
