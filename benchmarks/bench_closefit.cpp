@@ -153,4 +153,18 @@ BENCHMARK(BM_CloseFitTwin100Frequencies)->Arg(16)->Arg(32)->Unit(benchmark::kMil
 void BM_CloseFitFullContour100Frequencies(benchmark::State& state) { twin_case(state, semicircle(), false); }
 BENCHMARK(BM_CloseFitFullContour100Frequencies)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
+// The panelling alone (CloseFitSection: panel ends, normals, the Rankine part of
+// the influence matrices and the logarithms of the wave term's geometry), at the
+// panel counts of the frequency-adapted levels 32 * 2^(j/4) up to the cap of 64:
+// made once per strip and level, it is what a run pays besides the solves.
+void BM_CloseFitPanelling(benchmark::State& state) {
+  CloseFitOptions options;
+  options.panels = static_cast<int>(state.range(0));
+  options.panels_per_wavelength = 0.0;
+  const CloseFit cf(options);
+  const Section s = semicircle();
+  for (auto _ : state) benchmark::DoNotOptimize(cf.prepare(s));
+}
+BENCHMARK(BM_CloseFitPanelling)->Arg(32)->Arg(46)->Arg(64)->Unit(benchmark::kMicrosecond);
+
 }  // namespace

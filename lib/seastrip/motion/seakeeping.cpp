@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <optional>
 
 #include "seastrip/core/dof.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/parallel.hpp"
 #include "seastrip/wave/dispersion.hpp"
 
 namespace seastrip {
@@ -216,6 +218,19 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
       } catch (const Error& e) {
         rethrow_at(e, in, w, std::nullopt, U);
       }
+    // The wave excitation of every frequency-heading pair of this speed, on all
+    // cores (core/parallel.hpp): each is a sum over the strips of solutions
+    // already solved, independent of the others. An error stays with its pair
+    // and is raised where the loop below reaches that pair, as one loop did.
+    std::vector<std::exception_ptr> excitation_error(nw * nb);
+    parallel_for(nw * nb, [&](std::size_t t) {
+      const std::size_t w = t / nb, b = t % nb;
+      try {
+        out.excitation(s, b, w) = strips.excitation(in.omega[w], in.headings[b], U);
+      } catch (...) {
+        excitation_error[t] = std::current_exception();
+      }
+    });
     for (std::size_t w = 0; w < nw; ++w) {
       for (std::size_t b = 0; b < nb; ++b) try {
         const double omega = in.omega[w];
@@ -223,7 +238,7 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
         const double we = omega - k * U * std::cos(in.headings[b]);
         out.encounter_frequency(s, b, w) = we;
         slow_encounter |= U > 0.0 && strips.solve_frequency(we) != std::abs(we);
-        out.excitation(s, b, w) = strips.excitation(omega, in.headings[b], U);
+        if (excitation_error[w * nb + b]) std::rethrow_exception(excitation_error[w * nb + b]);
         const RadiationMatrices rad = U == 0.0 ? out.radiation[s][w] : strips.radiation(we, U);
         out.encounter_radiation(s, b, w) = rad;
         const Vector6cd force = out.excitation(s, b, w).total();

@@ -1,9 +1,6 @@
 #include "seastrip/strip/strip_theory.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <thread>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -11,6 +8,7 @@
 
 #include "seastrip/core/dof.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/parallel.hpp"
 #include "seastrip/wave/dispersion.hpp"
 
 namespace seastrip {
@@ -409,39 +407,19 @@ void StripTheory::solve_frequencies(const std::vector<double>& frequencies) cons
     set->solutions.resize(n);
   }
   // The strip-frequency pairs are independent 2D problems: one pool of work for
-  // all cores, the threads made once per call (not per frequency). The section
-  // models keep no mutable state (close-fit's per-depth terms are made under a
-  // lock), so solve() is safe to call concurrently.
-  const std::size_t tasks = todo.size() * distinct.size();
-  const unsigned workers = static_cast<unsigned>(
-      std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), tasks)));
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(workers);
-  auto work = [&](unsigned id) {
+  // all cores (core/parallel.hpp). The section models keep no mutable state
+  // (close-fit's finer panellings and per-depth terms are made under a lock), so
+  // solve() is safe to call concurrently.
+  parallel_for(todo.size() * distinct.size(), [&](std::size_t t) {
+    const std::size_t f = t / distinct.size(), i = distinct[t % distinct.size()];
+    const Strip& s = strips_[i];
     try {
-      for (std::size_t t; (t = next.fetch_add(1)) < tasks;) {
-        const std::size_t f = t / distinct.size(), i = distinct[t % distinct.size()];
-        const Strip& s = strips_[i];
-        try {
-          sets[f]->solutions[i] = prepared_[i]->solve(todo[f], env_);
-        } catch (const Error& e) {
-          throw Error(fmt::format("strip {} at x = {:.4g} m ({} method), frequency of oscillation {:g} rad/s: {}", i + 1,
-                                  s.x, model_.name(), todo[f], e.what()));
-        }
-      }
-    } catch (...) {
-      errors[id] = std::current_exception();
-      next.store(tasks);  // stop the others early
+      sets[f]->solutions[i] = prepared_[i]->solve(todo[f], env_);
+    } catch (const Error& e) {
+      throw Error(fmt::format("strip {} at x = {:.4g} m ({} method), frequency of oscillation {:g} rad/s: {}", i + 1,
+                              s.x, model_.name(), todo[f], e.what()));
     }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
-    work(0);
-  }
-  // The first error in the order of the work, as a sequential run would meet it.
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  });
   for (std::size_t f = 0; f < todo.size(); ++f) {
     SectionSet& set = *sets[f];
     for (std::size_t i = 0; i < n; ++i)
