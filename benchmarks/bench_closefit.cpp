@@ -156,13 +156,16 @@ BENCHMARK(BM_CloseFitFullContour100Frequencies)->Arg(16)->Arg(32)->Unit(benchmar
 // The panelling alone (CloseFitSection: panel ends, normals, the Rankine part of
 // the influence matrices and the logarithms of the wave term's geometry), at the
 // panel counts of the frequency-adapted levels 32 * 2^(j/4) up to the cap of 64:
-// made once per strip and level, it is what a run pays besides the solves.
+// made once per strip and level, it is what a run pays besides the solves. On a
+// semicircle of ship scale (R = 8 m, the S-175's half-breadth and draft are 12.7
+// and 9.5 m): the cost of glibc's complex logarithm depends on |w| (it takes a
+// slower exact path for 0.5 <= |w| < 1 m, a large share of the pairs at R = 1 m).
 void BM_CloseFitPanelling(benchmark::State& state) {
   CloseFitOptions options;
   options.panels = static_cast<int>(state.range(0));
   options.panels_per_wavelength = 0.0;
   const CloseFit cf(options);
-  const Section s = semicircle();
+  const Section s = section_from_port_half(semicircle_port_half(8.0, 200));
   for (auto _ : state) benchmark::DoNotOptimize(cf.prepare(s));
 }
 BENCHMARK(BM_CloseFitPanelling)->Arg(32)->Arg(46)->Arg(64)->Unit(benchmark::kMicrosecond);

@@ -530,6 +530,13 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
   const std::size_t views = mirrored_ ? 4 : 2;
   std::array<std::vector<double>, 4> node_log;
   for (auto& v : node_log) v.resize(nodes_.size());
+  // Each body panel's frame once, not per field point and view.
+  std::vector<PanelFrame> frame(static_cast<std::size_t>(N));
+  for (Index j = 0; j < N; ++j) {
+    const auto& pe = panel_end_[static_cast<std::size_t>(j)];
+    frame[static_cast<std::size_t>(j)] =
+        panel_frame(nodes_[static_cast<std::size_t>(pe[0])], nodes_[static_cast<std::size_t>(pe[1])]);
+  }
   for (Index i = 0; i < N; ++i) {
     const Point2& n = normal_[static_cast<std::size_t>(i)];
     const Point2& p = mid_[static_cast<std::size_t>(i)];
@@ -543,11 +550,10 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
     for (Index j = 0; j < N; ++j) {
       const auto& pe = panel_end_[static_cast<std::size_t>(j)];
       const std::size_t ka = static_cast<std::size_t>(pe[0]), kb = static_cast<std::size_t>(pe[1]);
-      const Point2& a = nodes_[ka];
-      const Point2& b = nodes_[kb];
+      const PanelFrame& f = frame[static_cast<std::size_t>(j)];
       LogPanel g[4];
       for (std::size_t v = 0; v < views; ++v) {
-        g[v] = log_panel_integral(x[v], a, b, node_log[v][ka], node_log[v][kb], v == 0 && i == j);
+        g[v] = log_panel_integral(x[v], f, node_log[v][ka], node_log[v][kb], v == 0 && i == j);
       }
       // ln r - ln r' at p (image: d/dz flips) and at the mirror point (d/dy flips).
       const RankinePanel direct{g[0].value - g[1].value, g[0].d_dy - g[1].d_dy, g[0].d_dz + g[1].d_dz};

@@ -35,19 +35,16 @@ LogPanel log_integral(const Point2& p, const Point2& a, const Point2& b, bool on
 
 }  // namespace
 
-LogPanel log_panel_integral(const Point2& p, const Point2& a, const Point2& b, double log_ra, double log_rb,
-                            bool on_panel) {
+PanelFrame panel_frame(const Point2& a, const Point2& b) {
   const Point2 d = b - a;
   const double L = d.norm();
   const Point2 t = d / L;
-  const Point2 n(t.z(), -t.y());
-  const Point2 pa = p - a;
-  const double xi = pa.dot(t);
-  const double eta = on_panel ? 0.0 : pa.dot(n);
-  const double theta = on_panel ? pi : std::atan2(L * eta, eta * eta + xi * (xi - L));
-  const double value = xi * log_ra - (xi - L) * log_rb - L + eta * theta;
-  const double along = log_ra - log_rb;
-  return {value, t.y() * along + n.y() * theta, t.z() * along + n.z() * theta};
+  return {a, t, Point2(t.z(), -t.y()), L};
+}
+
+LogPanel log_panel_integral(const Point2& p, const Point2& a, const Point2& b, double log_ra, double log_rb,
+                            bool on_panel) {
+  return log_panel_integral(p, panel_frame(a, b), log_ra, log_rb, on_panel);
 }
 
 GreenValue deep_water_green(const Point2& field, const Point2& source, double K) {

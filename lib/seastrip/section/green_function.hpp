@@ -40,7 +40,9 @@
 // panel ends: one E1 per panel end per field point, shared by adjacent panels. The
 // Rankine part ln r - ln r' is integrated analytically as usual (Hess & Smith 1964).
 
+#include <cmath>
 #include <complex>
+#include <numbers>
 
 #include "seastrip/geometry/section.hpp"
 
@@ -83,6 +85,25 @@ struct LogPanel {
 };
 LogPanel log_panel_integral(const Point2& p, const Point2& a, const Point2& b, double log_ra, double log_rb,
                             bool on_panel);
+// The same with the panel's frame given: its start a, unit tangent t = (b - a) / L,
+// normal n = (t_z, -t_y) and length L = |b - a|, computed once per panel by a
+// caller that integrates it at many field points (the close-fit Rankine part).
+// With the frame computed as above it gives the same numbers bit for bit.
+struct PanelFrame {
+  Point2 a, t, n;
+  double L = 0.0;
+};
+PanelFrame panel_frame(const Point2& a, const Point2& b);
+inline LogPanel log_panel_integral(const Point2& p, const PanelFrame& f, double log_ra, double log_rb,
+                                   bool on_panel) {
+  const Point2 pa = p - f.a;
+  const double xi = pa.dot(f.t);
+  const double eta = on_panel ? 0.0 : pa.dot(f.n);
+  const double theta = on_panel ? std::numbers::pi : std::atan2(f.L * eta, eta * eta + xi * (xi - f.L));
+  const double value = xi * log_ra - (xi - f.L) * log_rb - f.L + eta * theta;
+  const double along = log_ra - log_rb;
+  return {value, f.t.y() * along + f.n.y() * theta, f.t.z() * along + f.n.z() * theta};
+}
 
 // Phi, H and e^v at v = K (w) for one panel end (field point p, panel end e).
 struct WaveEndpoint {

@@ -300,24 +300,29 @@ StripTheory::StripTheory(std::vector<Strip> strips, const SectionModel& model, E
   // Frequency-independent work per distinct section, once (close-fit panels
   // its sections here). Sections of the same shape (the parallel middle body
   // of a barge or a ship) are solved once: the 2D problem depends on nothing
-  // else. The first strip of a shape stands for the others.
+  // else. The first strip of a shape stands for the others. The distinct
+  // sections are prepared on all cores (core/parallel.hpp).
   prepared_.resize(strips_.size());
   same_section_as_.resize(strips_.size());
+  std::vector<std::size_t> distinct;
   for (std::size_t i = 0; i < strips_.size(); ++i) {
     same_section_as_[i] = i;
     if (strips_[i].section.empty()) continue;
-    for (std::size_t j = 0; j < i; ++j)
-      if (same_section_as_[j] == j && prepared_[j] && same_contours(strips_[i].section, strips_[j].section)) {
+    for (std::size_t j : distinct)
+      if (same_contours(strips_[i].section, strips_[j].section)) {
         same_section_as_[i] = j;
         break;
       }
-    if (same_section_as_[i] != i) continue;
+    if (same_section_as_[i] == i) distinct.push_back(i);
+  }
+  parallel_for(distinct.size(), [&](std::size_t t) {
+    const std::size_t i = distinct[t];
     try {
       prepared_[i] = model_.prepare_section(strips_[i].section);
     } catch (const Error& e) {
       throw Error(fmt::format("strip {} at x = {:.4g} m ({} method): {}", i + 1, strips_[i].x, model_.name(), e.what()));
     }
-  }
+  });
   transom_geometry_ = find_transom(strips_, x_aft_, max_area, options_.transom_area_fraction);
   if (options_.transom == TransomTerms::on || (options_.transom == TransomTerms::automatic && transom_geometry_.wetted))
     transom_ = 0;
