@@ -11,6 +11,19 @@ namespace seastrip {
 // faults and 9.7 s of system time (docs/performance.md). With glibc's trim
 // and mmap thresholds raised (256 MB, 32 MB) the memory is reused.
 //
+// And keeps the first faults few: what a run keeps (the close-fit panellings of
+// every strip and level, the solutions; 53 MB on the S-175 at zero speed) is
+// touched once, 4 kB page by page, and on a virtual machine a page fault costs
+// microseconds (11 000 faults, 13% of that run's CPU time, docs/performance.md).
+// So the heap is grown by 192 MB of address space at the start and marked for
+// transparent huge pages (madvise; a 2 MB page per fault where the kernel's THP
+// setting allows it, "madvise" or "always"), and all threads allocate from it
+// (one arena: the section solves allocate a few matrices each, so the threads
+// seldom meet at its lock). Nothing is touched in advance: the resident memory
+// stays what the run uses, in 2 MB steps. glibc's tunable
+// glibc.malloc.hugetlb=1 does the same for every arena but can only be set in
+// the environment before the process starts.
+//
 // A front end calls it once at the start of main (the CLI; the benchmarks, so
 // that they measure what a run pays). The library never calls it: a process
 // policy is its host's to choose, so the Python module leaves the interpreter's
