@@ -1528,19 +1528,28 @@ SectionWaveForce CloseFitSolution::wave_force_at_speed(double heading_rad, doubl
     const auto& pe = sec.panel_end_[static_cast<std::size_t>(i)];
     const Point2& n = sec.normal_[static_cast<std::size_t>(i)];
     const Point2& mid = sec.mid_[static_cast<std::size_t>(i)];
+    const Point2& a = sec.ends_[static_cast<std::size_t>(pe[0])];
+    const Point2& b = sec.ends_[static_cast<std::size_t>(pe[1])];
+    const double L = sec.length_[static_cast<std::size_t>(i)];
+    // The panel integrals of the incident wave on the port panel; on its
+    // starboard mirror (y -> -y) they are the complex conjugates, bit for bit
+    // (every step of segment_exponential_integral is odd in the imaginary parts:
+    // exp, sincos, hypot and the complex products and quotient treat a sign alike),
+    // so they cost no second set of complex exponentials.
+    const cd E0 = segment_exponential_integral(cd(k * a.z(), -ky * a.y()), cd(k * b.z(), -ky * b.y()), L);
+    cd Ed0;
+    if (finite) {
+      // e^{-2kh} e^{-kz} as one exponent: apart, e^{-kz} overflows and e^{-2kh}
+      // underflows (0 * inf) for short incident waves (omega_0 >> omega_e at speed).
+      const double shift = -2.0 * k * depth_;
+      Ed0 = segment_exponential_integral(cd(shift - k * a.z(), -ky * a.y()), cd(shift - k * b.z(), -ky * b.y()), L);
+    }
     for (int m = 0; m < images; ++m) {
       const double s = m == 0 ? 1.0 : -1.0;  // y -> s y on the starboard mirror
-      const Point2& a = sec.ends_[static_cast<std::size_t>(pe[0])];
-      const Point2& b = sec.ends_[static_cast<std::size_t>(pe[1])];
-      const double L = sec.length_[static_cast<std::size_t>(i)];
-      const cd E = segment_exponential_integral(cd(k * a.z(), -ky * s * a.y()), cd(k * b.z(), -ky * s * b.y()), L);
+      const cd E = m == 0 ? E0 : std::conj(E0);
       cd pressure = E, vertical = E;  // int cosh k(z+h)/cosh kh e^{-i k_y y}, the same with sinh
       if (finite) {
-        // e^{-2kh} e^{-kz} as one exponent: apart, e^{-kz} overflows and e^{-2kh}
-        // underflows (0 * inf) for short incident waves (omega_0 >> omega_e at speed).
-        const double shift = -2.0 * k * depth_;
-        const cd Ed = segment_exponential_integral(cd(shift - k * a.z(), -ky * s * a.y()),
-                                                   cd(shift - k * b.z(), -ky * s * b.y()), L);
+        const cd Ed = m == 0 ? Ed0 : std::conj(Ed0);
         pressure = (E + Ed) * normalise;
         vertical = (E - Ed) * normalise;
       }
