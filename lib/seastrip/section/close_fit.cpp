@@ -1532,10 +1532,11 @@ SectionWaveForce CloseFitSolution::wave_force_at_speed(double heading_rad, doubl
     const Point2& b = sec.ends_[static_cast<std::size_t>(pe[1])];
     const double L = sec.length_[static_cast<std::size_t>(i)];
     // The panel integrals of the incident wave on the port panel; on its
-    // starboard mirror (y -> -y) they are the complex conjugates, bit for bit
-    // (every step of segment_exponential_integral is odd in the imaginary parts:
-    // exp, sincos, hypot and the complex products and quotient treat a sign alike),
-    // so they cost no second set of complex exponentials.
+    // starboard mirror (y -> -y) they are the complex conjugates, so they cost no
+    // second set of complex exponentials. Bit for bit the same as evaluating them
+    // (glibc: every step of segment_exponential_integral treats the sign of the
+    // imaginary parts alike, exp, sincos and hypot and the complex products and
+    // quotient); with another C library at most the last bit differs.
     const cd E0 = segment_exponential_integral(cd(k * a.z(), -ky * a.y()), cd(k * b.z(), -ky * b.y()), L);
     cd Ed0;
     if (finite) {
