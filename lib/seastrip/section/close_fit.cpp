@@ -34,9 +34,14 @@ Point2 mirror(const Point2& p) { return {-p.y(), p.z()}; }
 // the end of larger real part outside: both factors then stay bounded, where
 // e^{alpha_a} e^d would be 0 * inf = NaN once a panel spans more than 709 / k in
 // depth (short waves on a deep panel).
+//
+// |d| < 1e-4 is tested as |d|^2 < 1e-8 from the parts, without the hypot of
+// std::abs (5% of a forward-speed run, which takes this integral per panel,
+// stencil node and wave); the two tests can only differ for |d| within a
+// rounding of 1e-4, where both branches agree to rounding.
 cd segment_exponential_integral(cd alpha_a, cd alpha_b, double L) {
   const cd d = alpha_b - alpha_a;
-  if (std::abs(d) < 1e-4) return L * std::exp(alpha_a) * (1.0 + d * (0.5 + d / 6.0));
+  if (d.real() * d.real() + d.imag() * d.imag() < 1e-8) return L * std::exp(alpha_a) * (1.0 + d * (0.5 + d / 6.0));
   if (d.real() > 0.0) return L * std::exp(alpha_b) * ((1.0 - std::exp(-d)) / d);
   return L * std::exp(alpha_a) * ((std::exp(d) - 1.0) / d);
 }
