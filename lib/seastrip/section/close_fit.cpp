@@ -34,9 +34,14 @@ Point2 mirror(const Point2& p) { return {-p.y(), p.z()}; }
 // the end of larger real part outside: both factors then stay bounded, where
 // e^{alpha_a} e^d would be 0 * inf = NaN once a panel spans more than 709 / k in
 // depth (short waves on a deep panel).
+//
+// |d| < 1e-4 is tested as |d|^2 < 1e-8 from the parts, without the hypot of
+// std::abs (5% of a forward-speed run, which takes this integral per panel,
+// stencil node and wave); the two tests can only differ for |d| within a
+// rounding of 1e-4, where both branches agree to rounding.
 cd segment_exponential_integral(cd alpha_a, cd alpha_b, double L) {
   const cd d = alpha_b - alpha_a;
-  if (std::abs(d) < 1e-4) return L * std::exp(alpha_a) * (1.0 + d * (0.5 + d / 6.0));
+  if (d.real() * d.real() + d.imag() * d.imag() < 1e-8) return L * std::exp(alpha_a) * (1.0 + d * (0.5 + d / 6.0));
   if (d.real() > 0.0) return L * std::exp(alpha_b) * ((1.0 - std::exp(-d)) / d);
   return L * std::exp(alpha_a) * ((std::exp(d) - 1.0) / d);
 }
@@ -602,6 +607,13 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
   const std::size_t views = mirrored_ ? 4 : 2;
   std::array<std::vector<double>, 4> node_log;
   for (auto& v : node_log) v.resize(nodes_.size());
+  // Each body panel's frame once, not per field point and view.
+  std::vector<PanelFrame> frame(static_cast<std::size_t>(N));
+  for (Index j = 0; j < N; ++j) {
+    const auto& pe = panel_end_[static_cast<std::size_t>(j)];
+    frame[static_cast<std::size_t>(j)] =
+        panel_frame(nodes_[static_cast<std::size_t>(pe[0])], nodes_[static_cast<std::size_t>(pe[1])]);
+  }
   for (Index i = 0; i < N; ++i) {
     const Point2& n = normal_[static_cast<std::size_t>(i)];
     const Point2& p = mid_[static_cast<std::size_t>(i)];
@@ -615,11 +627,10 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
     for (Index j = 0; j < N; ++j) {
       const auto& pe = panel_end_[static_cast<std::size_t>(j)];
       const std::size_t ka = static_cast<std::size_t>(pe[0]), kb = static_cast<std::size_t>(pe[1]);
-      const Point2& a = nodes_[ka];
-      const Point2& b = nodes_[kb];
+      const PanelFrame& f = frame[static_cast<std::size_t>(j)];
       LogPanel g[4];
       for (std::size_t v = 0; v < views; ++v) {
-        g[v] = log_panel_integral(x[v], a, b, node_log[v][ka], node_log[v][kb], v == 0 && i == j);
+        g[v] = log_panel_integral(x[v], f, node_log[v][ka], node_log[v][kb], v == 0 && i == j);
       }
       // ln r - ln r' at p (image: d/dz flips) and at the mirror point (d/dy flips).
       const RankinePanel direct{g[0].value - g[1].value, g[0].d_dy - g[1].d_dy, g[0].d_dz + g[1].d_dz};
@@ -1594,46 +1605,33 @@ SectionWaveForce CloseFitSolution::wave_force_at_speed(double heading_rad, doubl
   SectionWaveForce force;
   const Index N = sec.body_panels();
   const int images = sec.mirrored() ? 2 : 1;
-  // The panel integrals of e^alpha, alpha = k z - i s k_y y (y -> s y on the
-  // starboard mirror), from e^alpha at the panel ends (panel_exponential): one
-  // exponential and one sine-cosine pair per end, shared by the two panels that
-  // meet there and by both images (whose phases are conjugate), instead of two
-  // complex exponentials per panel and image. In finite depth also
-  // e^{-2kh} e^{-kz} with the same phase, as one exponent: apart, e^{-kz}
-  // overflows and e^{-2kh} underflows (0 * inf) for short incident waves
-  // (omega_0 >> omega_e at speed). Every end value has modulus <= 1 (z <= 0 on the
-  // body, z > -h), so neither form overflows.
-  const double shift = -2.0 * k * depth_;
-  const std::size_t n_ends = sec.ends_.size();
-  std::vector<cd> end_value(static_cast<std::size_t>(images) * n_ends), end_value_deep(finite ? end_value.size() : 0);
-  for (std::size_t e = 0; e < n_ends; ++e) {
-    const Point2& q = sec.ends_[e];
-    const cd phase = std::polar(1.0, -ky * q.y());  // e^{-i k_y y}
-    const double decay = std::exp(k * q.z());
-    end_value[e] = decay * phase;
-    if (images == 2) end_value[n_ends + e] = decay * std::conj(phase);
-    if (finite) {
-      const double rise = std::exp(shift - k * q.z());
-      end_value_deep[e] = rise * phase;
-      if (images == 2) end_value_deep[n_ends + e] = rise * std::conj(phase);
-    }
-  }
   for (Index i = 0; i < N; ++i) {
     const auto& pe = sec.panel_end_[static_cast<std::size_t>(i)];
     const Point2& n = sec.normal_[static_cast<std::size_t>(i)];
     const Point2& mid = sec.mid_[static_cast<std::size_t>(i)];
+    const Point2& a = sec.ends_[static_cast<std::size_t>(pe[0])];
+    const Point2& b = sec.ends_[static_cast<std::size_t>(pe[1])];
+    const double L = sec.length_[static_cast<std::size_t>(i)];
+    // The panel integrals of the incident wave on the port panel; on its
+    // starboard mirror (y -> -y) they are the complex conjugates, so they cost no
+    // second set of complex exponentials. Bit for bit the same as evaluating them
+    // (glibc: every step of segment_exponential_integral treats the sign of the
+    // imaginary parts alike, exp, sincos and hypot and the complex products and
+    // quotient); with another C library at most the last bit differs.
+    const cd E0 = segment_exponential_integral(cd(k * a.z(), -ky * a.y()), cd(k * b.z(), -ky * b.y()), L);
+    cd Ed0;
+    if (finite) {
+      // e^{-2kh} e^{-kz} as one exponent: apart, e^{-kz} overflows and e^{-2kh}
+      // underflows (0 * inf) for short incident waves (omega_0 >> omega_e at speed).
+      const double shift = -2.0 * k * depth_;
+      Ed0 = segment_exponential_integral(cd(shift - k * a.z(), -ky * a.y()), cd(shift - k * b.z(), -ky * b.y()), L);
+    }
     for (int m = 0; m < images; ++m) {
       const double s = m == 0 ? 1.0 : -1.0;  // y -> s y on the starboard mirror
-      const auto ia = static_cast<std::size_t>(pe[0]) + static_cast<std::size_t>(m) * n_ends;
-      const auto ib = static_cast<std::size_t>(pe[1]) + static_cast<std::size_t>(m) * n_ends;
-      const Point2& a = sec.ends_[static_cast<std::size_t>(pe[0])];
-      const Point2& b = sec.ends_[static_cast<std::size_t>(pe[1])];
-      const double L = sec.length_[static_cast<std::size_t>(i)];
-      const double dy = -ky * s * (b.y() - a.y());  // Im of alpha_b - alpha_a
-      const cd E = panel_exponential(end_value[ia], end_value[ib], cd(k * (b.z() - a.z()), dy), L);
+      const cd E = m == 0 ? E0 : std::conj(E0);
       cd pressure = E, vertical = E;  // int cosh k(z+h)/cosh kh e^{-i k_y y}, the same with sinh
       if (finite) {
-        const cd Ed = panel_exponential(end_value_deep[ia], end_value_deep[ib], cd(-k * (b.z() - a.z()), dy), L);
+        const cd Ed = m == 0 ? Ed0 : std::conj(Ed0);
         pressure = (E + Ed) * normalise;
         vertical = (E - Ed) * normalise;
       }
