@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
 #include <memory>
+#include <utility>
 #include <vector>
 #include <numbers>
 
@@ -98,11 +101,18 @@ TEST_P(ForwardSpeed, EncounterGridInterpolation) {
   // error relative to the largest term of each quantity. On the uniform 1%
   // grid this was measured at 2e-5 (close-fit, fixed panels) to 6e-5 (Lewis,
   // whose adaptive multipole truncation adds ~1e-6 wiggles), and 2e-4 at 2%.
-  // On today's grid (2% where the coefficients turn, growing as sqrt of the
-  // frequency's distance from there up to 10%): forces 1.4e-7 (half-circle),
-  // 1.8e-5 (Lewis), 8.7e-5 (close-fit, with panels adapted to the frequency);
-  // A and B 2.4e-6, 1.2e-5, 7.3e-5. 2e-4 is still far below strip theory's
-  // own error.
+  // On today's grid (2% where the coefficients turn, growing linearly with
+  // the frequency above there up to 30%, interpolated in 1/omega^2 above
+  // K d = 1, b and the diffraction force as b / omega_e and F_D / omega_e,
+  // STF's speed terms at omega_e itself: strip_theory.cpp, encounter_grid):
+  // forces 3e-15 (half-circle, whose diffraction force is omega_e times a
+  // function that these stencils take exactly), 1.6e-5 (Lewis), 1.07e-4
+  // (close-fit, with panels adapted to the frequency); A and B 5.1e-5,
+  // 2.1e-5, 1.1e-4 (the square-root law in ln omega up to 10% before:
+  // forces 1.4e-7, 1.8e-5, 8.7e-5; A and B 2.4e-6, 1.2e-5, 7.3e-5). Lewis's
+  // error depends on where the nodes fall (1.6e-5 to 1.9e-4 at 26.7 rad/s
+  // for laws that move the nodes by a fraction of a step). 2e-4 is still far
+  // below strip theory's own error.
   const Wigley w;
   const auto model = make_section_model(GetParam());
   const StripTheory exact(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass,
@@ -171,10 +181,11 @@ TEST_P(ForwardSpeed, GridRaosAgainstExactSolves) {
     }
     if (largest > 0.0) worst = std::max(worst, error / largest);
   }
-  // Measured (157 grid solves against 349 exact): half-circle 1.5e-6, Lewis
-  // 3.6e-6, the grid's own interpolation error; close-fit 1.0e-4, set by its
-  // frequency-adapted panel count jumping between nodes (the same from 0.5%
-  // to 4% steps). Bounds: about 3 times those.
+  // Measured (109 grid solves against 349 exact; 157 with the square-root
+  // law in ln omega before): half-circle 1.1e-6, Lewis 4.2e-6 (1.5e-6, 3.6e-6
+  // before), the grid's own interpolation error; close-fit 1.07e-4 (1.0e-4),
+  // set by its frequency-adapted panel count jumping between nodes (the same
+  // from 0.5% to 4% steps). Bounds: 2.4 to 9 times those.
   EXPECT_LT(worst, std::string(GetParam()) == "closefit" ? 3e-4 : 1e-5);
 }
 
@@ -236,6 +247,64 @@ TEST_P(ForwardSpeed, PlannedFrequenciesGiveTheSameResults) {
                          grid->excitation(omega, beta, U)));
       }
     EXPECT_EQ(planned->solved_frequency_count(), solved);
+  }
+}
+
+TEST_P(ForwardSpeed, PlannedStencilsReachOneNodeAboveTheHighestFrequency) {
+  // A planned speed's stencils use no node above the first one at or above
+  // its highest encounter frequency (those of the top interval lean down):
+  // with the grid's wide steps at high omega_e a centred stencil would solve
+  // the sections two nodes, up to 1.7 times, above the highest frequency
+  // asked, beyond what a method may solve (the half-circle's K B/2 = 200;
+  // the S-175 at 20 kn up to omega = 2.51 rad/s hit it). Without the limit
+  // (the same frequencies unplanned) the centred stencils reach two nodes.
+  const Wigley w;
+  const auto model = make_section_model(GetParam());
+  const double U = 1.628;
+  std::vector<double> asked;
+  std::vector<std::pair<double, double>> waves;  // (omega, beta)
+  for (double omega = 2.0; omega <= 10.0; omega += 0.2)
+    for (double beta : {pi, 5.0 * pi / 6.0, 2.0 * pi / 3.0, pi / 2.0, pi / 3.0, pi / 6.0, 0.0}) {
+      waves.emplace_back(omega, beta);
+      asked.push_back(omega - omega * omega / w.env.g * U * std::cos(beta));
+    }
+  const double highest = *std::max_element(asked.begin(), asked.end());
+  auto nodes_above = [&](const StripTheory& st) {
+    std::set<double> above;
+    for (double we : asked) {
+      const StripTheory::SectionSolutionsAt at = st.section_solutions(we, U);
+      for (int a = 0; a < at.count; ++a)
+        if (at.frequency[static_cast<std::size_t>(a)] > highest) above.insert(at.frequency[static_cast<std::size_t>(a)]);
+    }
+    return above.size();
+  };
+  const StripTheory planned(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass);
+  planned.plan_frequencies(asked, U);
+  ASSERT_FALSE(planned.solves_exactly_at(U));
+  EXPECT_LE(nodes_above(planned), 1u);
+  const StripTheory unplanned(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass);
+  EXPECT_EQ(nodes_above(unplanned), 2u);
+  // The leaning stencils (those that use the node above the highest
+  // frequency) stay within the grid's error of exact solves: measured 6e-15
+  // (half-circle) and 1.4e-5 (close-fit) over the 11 queries here. Lewis is
+  // not checked: its exact solves jump with the multipole truncation (one of
+  // these queries, 24.4 rad/s, is off its neighbours' 1e-6 to 3e-5 by 5e-4).
+  StripTheoryOptions o;
+  o.encounter_frequency_step = 0.0;
+  const StripTheory exact(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass, o);
+  double worst = 0.0;
+  int leaning = 0;
+  for (std::size_t q = 0; q < waves.size(); ++q) {
+    const StripTheory::SectionSolutionsAt at = planned.section_solutions(asked[q], U);
+    if (at.count < 4 || !(at.frequency[3] > highest)) continue;
+    ++leaning;
+    const auto [omega, beta] = waves[q];
+    const Vector6cd fe = exact.excitation(omega, beta, U).total(), fp = planned.excitation(omega, beta, U).total();
+    worst = std::max(worst, (fe - fp).cwiseAbs().maxCoeff() / fe.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(leaning, 0);
+  if (std::string(GetParam()) != "lewis") {
+    EXPECT_LT(worst, 2e-4);
   }
 }
 

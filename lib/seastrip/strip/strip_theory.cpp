@@ -119,6 +119,45 @@ StripIntegrals integrate_strips(const std::vector<Strip>& strips, const Eigen::V
   return s;
 }
 
+// The interpolation between encounter-grid nodes (StripTheory::radiation,
+// excitation): a quantity q(omega) with q / omega a function of K = omega^2 / g
+// alone (the damping, b = rho omega Im of the radiation potential's integral
+// over the section, and the diffraction force, rho g k (omega_e / omega_0)
+// times that integral at the encounter frequency: close_fit.cpp,
+// wave_force_at_speed) is interpolated as q / omega and multiplied by omega
+// again: the node's Lagrange weight times omega / omega_node.
+double scaled_weight(double weight, double node, double omega) { return weight * omega / node; }
+
+// Sum of weighted strip integrals: the added-mass integrals with weight wa,
+// the damping integrals with wb.
+void accumulate(Integrals& sum, const Integrals& t, double w) {
+  sum.s22 += w * t.s22;
+  sum.s24 += w * t.s24;
+  sum.s26 += w * t.s26;
+  sum.s44 += w * t.s44;
+  sum.s46 += w * t.s46;
+  sum.s66 += w * t.s66;
+  sum.s33 += w * t.s33;
+  sum.s35 += w * t.s35;
+  sum.s55 += w * t.s55;
+}
+void accumulate(StripIntegrals& sum, const StripIntegrals& s, double wa, double wb) {
+  accumulate(sum.a, s.a, wa);
+  accumulate(sum.b, s.b, wb);
+  sum.asymmetric_a += wa * s.asymmetric_a;
+  sum.asymmetric_b += wb * s.asymmetric_b;
+}
+void accumulate(SectionAtG& sum, const SectionAtG& c, double wa, double wb) {
+  sum.a22 += wa * c.a22;
+  sum.a33 += wa * c.a33;
+  sum.a44 += wa * c.a44;
+  sum.a24 += wa * c.a24;
+  sum.b22 += wb * c.b22;
+  sum.b33 += wb * c.b33;
+  sum.b44 += wb * c.b44;
+  sum.b24 += wb * c.b24;
+}
+
 // The ship's degrees of freedom as matrix and vector indices (core/dof.hpp),
 // so the assembly below reads like STF's Table 1.
 using namespace dof;  // NOLINT(google-build-using-namespace): surge .. yaw
@@ -218,46 +257,69 @@ TransomGeometry find_transom(const std::vector<Strip>& strips, double x_aft, dou
   return t;
 }
 
+// The encounter-frequency grid's nodes (ascending) and the frequency from
+// which a stencil whose nodes all lie at or above it interpolates in
+// 1/omega^2 instead of ln omega.
+struct EncounterGrid {
+  std::vector<double> nodes;
+  double high_frequency = std::numeric_limits<double>::infinity();
+};
+
 // The encounter-frequency grid (StripTheoryOptions::encounter_frequency_step):
 // nodes omega_j from the floor omega_0 up, each ln-step
-//   h(omega) = ln(1 + step) min(5, max(1, sqrt(omega / omega_c), sqrt(omega_l / omega))),
+//   h(omega) = ln(1 + step) max(min(15, max(1, omega / omega_c)), min(20, (omega_l / omega)^1.25)),
 // with omega_l = 0.3 sqrt(g/d), omega_c = 0.5 sqrt(g/d), d the smaller of the
 // draft and the half-breadth of the largest section. The step is `step`
 // between omega_l and omega_c (K d from 0.09 to 0.25, K = omega^2 / g), where
 // the sectional coefficients turn from their low- to their high-frequency
-// forms, and grows where they flatten. The 4-point Lagrange error is about
-// h^4 times the fourth ln omega-derivative of what is interpolated, and that
-// derivative falls as omega^2 on both sides:
-// - below, for the K d ln K d terms of the low-frequency forms (a ~ ln K d,
-//   b ~ K d);
-// - above, for the O(1/K d) approach to the high-frequency limits (a -> a_inf;
-//   b and the diffraction force -> 0);
-// so h ~ sqrt keeps the error level. At most 5 times the step (10% at the
-// default 2%). On the S-175 (40 strips, 36 omega, 7 headings) one speed
-// needs 159 nodes, against 382 on a uniform 1% grid and 258 distinct omega_e.
-// Measured against exact solves at every omega_e (docs/performance.md,
-// tests/strip/test_forward_speed.cpp): on the S-175 the RAOs differ by
-// <= 6e-7 of each mode's largest with half-circle sections (smooth
-// coefficients); with close-fit by 2e-5 to 2e-4, the same from 0.5% to 4%
-// steps: close-fit's panels are adapted to the frequency, and the panel
-// count's jumps between nodes, not the step, set that error.
-std::vector<double> encounter_grid(double floor, double step, const Section& largest, double g) {
-  std::vector<double> nodes;
-  if (!(step > 0.0)) return nodes;
+// forms, and grows where they flatten. What is interpolated (StripTheory::
+// radiation, excitation) are the strip integrals of a and of b / omega_e and
+// the diffraction force / omega_e, each a function of K alone; STF's speed
+// terms (U / omega_e, U^2 / omega_e^2), which are most of A and B at low
+// omega_e, are applied at omega_e itself. The 4-point Lagrange error is about
+// h^4 times the fourth derivative, in the variable interpolated in, of what is
+// interpolated:
+// - below omega_l, in ln omega: the low-frequency forms (a ~ ln K d,
+//   b / omega ~ const) are polynomials of degree 1 and 0 in ln omega, and
+//   what they leave, K d ln K d, falls as omega^2;
+// - above sqrt(g/d), K d = 1 (a stencil whose nodes all lie there), in
+//   1/omega^2 = 1 / (g K): the high-frequency forms, a -> a_inf + O(1/K d)
+//   and b / omega and the diffraction / omega_e approaching their limits as
+//   series in 1/(K d), are low-degree polynomials there, which 4-point
+//   Lagrange takes exactly to degree 3 (in ln omega even the first term,
+//   (K d)^-1 = e^{-2 ln omega} / ..., leaves an error of 16 h^4 / 24 of it);
+// so the step grows, linearly in omega above omega_c, as (omega_l/omega)^1.25
+// below, to at most 15 times `step` above (30% at the default 2%) and 20
+// times below; the growth laws and caps are the ones measured to keep the
+// tests' errors (tests/strip/test_forward_speed.cpp) below their bounds by
+// about 2x (docs/performance.md). On the S-175 (40 strips, 36 omega, 7
+// headings) one speed needs 113 nodes (26 above 1 rad/s, where close-fit
+// takes its 64-panel cap), against 159 (55) with the earlier square-root law
+// in ln omega, and 258 distinct omega_e. Measured against exact solves at
+// every omega_e: on the S-175 the RAOs differ by <= 5e-7 of each mode's
+// largest with half-circle sections (smooth coefficients) and by 3e-5 with
+// close-fit, whose panels are adapted to the frequency: the panel count's
+// jumps between nodes, not the step, set most of that error.
+EncounterGrid encounter_grid(double floor, double step, const Section& largest, double g) {
+  EncounterGrid grid;
+  if (!(step > 0.0)) return grid;
   double d = std::min(largest.draft, 0.5 * largest.waterline_breadth);
   if (!(d > 0.0)) d = largest.draft;  // a wholly submerged largest section has no waterline breadth
-  if (!(d > 0.0 && std::isfinite(d))) return nodes;  // no length to scale the grid by: every omega_e solved exactly
+  if (!(d > 0.0 && std::isfinite(d))) return grid;  // no length to scale the grid by: every omega_e solved exactly
   const double scale = std::sqrt(g / d);  // omega at K d = 1
-  const double wl = 0.3 * scale, wc = 0.5 * scale, max_growth = 5.0;
+  const double wl = 0.3 * scale, wc = 0.5 * scale;
+  const double max_growth_above = 15.0, max_growth_below = 20.0;
   const double h0 = std::log1p(step);
   // Up to 10^4 sqrt(g/d), K d = 10^8; queries beyond are solved exactly.
   const double top = 1e4 * scale;
   double x = std::log(floor);
   for (double w = floor; w <= top; w = std::exp(x)) {
-    nodes.push_back(w);
-    x += h0 * std::min(max_growth, std::max({1.0, std::sqrt(w / wc), std::sqrt(wl / w)}));
+    grid.nodes.push_back(w);
+    x += h0 * std::max(std::min(max_growth_above, std::max(1.0, w / wc)),
+                       std::min(max_growth_below, std::pow(wl / w, 1.25)));
   }
-  return nodes;
+  grid.high_frequency = scale;
+  return grid;
 }
 
 }  // namespace
@@ -326,7 +388,9 @@ StripTheory::StripTheory(std::vector<Strip> strips, const SectionModel& model, E
   const Strip& largest = *std::max_element(strips_.begin(), strips_.end(), [](const Strip& a, const Strip& b) {
     return a.section.area < b.section.area;
   });
-  grid_ = encounter_grid(solve_frequency(0.0), options_.encounter_frequency_step, largest.section, env_.g);
+  const EncounterGrid grid = encounter_grid(solve_frequency(0.0), options_.encounter_frequency_step, largest.section, env_.g);
+  grid_ = grid.nodes;
+  grid_high_frequency_ = grid.high_frequency;
   grid_log_.resize(grid_.size());
   std::transform(grid_.begin(), grid_.end(), grid_log_.begin(), [](double w) { return std::log(w); });
 }
@@ -465,10 +529,24 @@ void StripTheory::plan_frequencies(const std::vector<double>& frequencies, doubl
     return;
   }
   std::set<double> exact_set, grid_set;
+  double highest = 0.0;
+  for (double we : frequencies) highest = std::max(highest, solve_frequency(we));
+  // The speed's stencils reach no further than the first node at or above its
+  // highest encounter frequency: a centred stencil there would solve the
+  // sections at two nodes above every frequency asked, which with the grid's
+  // wide steps at high omega_e can lie beyond what a method can solve (the
+  // half-circle's K B/2 = 200). The stencils of the top interval lean down.
+  {
+    const std::size_t n = grid_.size();
+    const std::size_t top = static_cast<std::size_t>(std::lower_bound(grid_.begin(), grid_.end(), highest) - grid_.begin());
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (top < n) last_node_[speed] = std::max<std::size_t>(top, 3);
+    else last_node_.erase(speed);
+  }
   for (double we : frequencies) {
     const double w = solve_frequency(we);
     if (exact_set.insert(w).second) exact.push_back(w);
-    const Stencil st = encounter_stencil(w);
+    const Stencil st = encounter_stencil(w, speed, false);
     for (int a = 0; a < st.count; ++a)
       if (grid_set.insert(st.node[static_cast<std::size_t>(a)]).second) grid.push_back(st.node[static_cast<std::size_t>(a)]);
   }
@@ -507,12 +585,12 @@ std::size_t StripTheory::solved_frequency_count() const {
   return cache_.size();
 }
 
-StripTheory::Stencil StripTheory::encounter_stencil(double w) const {
+StripTheory::Stencil StripTheory::encounter_stencil(double w, std::size_t last) const {
   Stencil st;
   st.node[0] = w;
-  const std::size_t n = grid_.size();
+  const std::size_t n = std::min(grid_.size(), last + 1);
   // Beyond the grid (no step, or past its last nodes): solved exactly.
-  if (n < 4 || !(w >= grid_.front()) || w > grid_[n - 2]) return st;
+  if (n < 4 || !(w >= grid_.front()) || w > grid_[n - 1] || (n == grid_.size() && w > grid_[n - 2])) return st;
   const double x = std::log(w);
   // The interval [x_j, x_j+1) holding x, and a node it lands on.
   const std::size_t j = static_cast<std::size_t>(std::upper_bound(grid_log_.begin(), grid_log_.end(), x) -
@@ -522,38 +600,41 @@ StripTheory::Stencil StripTheory::encounter_stencil(double w) const {
       st.node[0] = grid_[c];
       return st;
     }
-  // Nodes j - 1 .. j + 2 around x, shifted up at the bottom of the grid;
-  // 4-point Lagrange weights in ln omega.
+  // Nodes j - 1 .. j + 2 around x, shifted up at the bottom of the grid and
+  // down at the last node allowed; 4-point Lagrange weights in ln omega, or
+  // in 1/omega^2 where all four nodes lie at K d >= 1 (encounter_grid).
   const std::size_t j0 = std::min(std::max<std::size_t>(j, 1) - 1, n - 4);
   st.count = 4;
+  const bool high = grid_[j0] >= grid_high_frequency_;
+  std::array<double, 4> v;
+  for (std::size_t a = 0; a < 4; ++a) v[a] = high ? 1.0 / (grid_[j0 + a] * grid_[j0 + a]) : grid_log_[j0 + a];
+  const double xv = high ? 1.0 / (w * w) : x;
   for (std::size_t a = 0; a < 4; ++a) {
     st.node[a] = grid_[j0 + a];
     double l = 1.0;
     for (std::size_t b = 0; b < 4; ++b)
-      if (b != a) l *= (x - grid_log_[j0 + b]) / (grid_log_[j0 + a] - grid_log_[j0 + b]);
+      if (b != a) l *= (xv - v[b]) / (v[a] - v[b]);
     st.weight[a] = l;
   }
   return st;
 }
 
-StripTheory::Stencil StripTheory::encounter_stencil(double w, double speed) const {
-  if (solves_exactly_at(speed)) return Stencil{1, {w, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}};
-  return encounter_stencil(w);
+StripTheory::Stencil StripTheory::encounter_stencil(double w, double speed, bool planned) const {
+  std::size_t last = grid_.size();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (planned && exact_speeds_.contains(speed)) return Stencil{1, {w, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}};
+    if (const auto it = last_node_.find(speed); it != last_node_.end()) last = it->second;
+  }
+  return encounter_stencil(w, last);
 }
 
 RadiationMatrices StripTheory::radiation(double encounter_frequency, double speed) const {
   const double w = speed == 0.0 ? encounter_frequency : solve_frequency(encounter_frequency);
   if (!(w > 0.0)) throw Error(fmt::format("frequency of oscillation must be positive, got {}", encounter_frequency));
   if (speed == 0.0) return radiation_solved_at(w, speed);
-  const Stencil st = encounter_stencil(w, speed);
-  RadiationMatrices out;
-  for (int a = 0; a < st.count; ++a) {
-    const RadiationMatrices r = radiation_solved_at(st.node[a], speed);
-    out.added_mass += st.weight[a] * r.added_mass;
-    out.damping += st.weight[a] * r.damping;
-  }
+  RadiationMatrices out = radiation_solved_at(encounter_stencil(w, speed), w, speed);
   out.encounter_frequency = encounter_frequency;
-  out.solved_frequency = w;
   return out;
 }
 
@@ -573,17 +654,41 @@ StripTheory::SectionSolutionsAt StripTheory::section_solutions(double encounter_
 }
 
 RadiationMatrices StripTheory::radiation_solved_at(double w, double speed) const {
+  return radiation_solved_at(Stencil{1, {w, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}}, w, speed);
+}
+
+RadiationMatrices StripTheory::radiation_solved_at(const Stencil& st, double w, double speed) const {
+  // What is interpolated are the strip integrals of the sectional coefficients
+  // and the transom's, each a function of the frequency of oscillation alone;
+  // STF's speed terms (U / omega_e, U^2 / omega_e^2 in Table 1) are then
+  // applied at w itself, not interpolated between nodes. The damping enters
+  // as b / omega_e (section_weight): a function of K = omega_e^2 / g alone
+  // (b = rho omega Im of the potential's integral, docs/conventions.md).
+  StripIntegrals s;
+  SectionAtG t{0, 0, 0, 0, 0, 0, 0, 0};
+  const bool with_transom = transom_ >= 0 && transom_decision(speed).applied;
+  for (int a = 0; a < st.count; ++a) {
+    const auto n = static_cast<std::size_t>(a);
+    const double wa = st.weight[n], wb = scaled_weight(st.weight[n], st.node[n], w);
+    const SectionSet& set = sections_at(st.node[n]);
+    const StripIntegrals si = integrate_strips(strips_, cog_, [&](std::size_t i) -> const SectionCoefficients* {
+      return set.solutions[i] ? &set.solutions[i]->coefficients() : nullptr;
+    });
+    // Transom (aft end) section coefficients, STF's a^A, b^A at x_A: those of the
+    // aftmost strip, the nearest section solved.
+    const SectionAtG ta = with_transom && set.solutions[transom_]
+                              ? at_g(set.solutions[transom_]->coefficients(), cog_.z())
+                              : SectionAtG{0, 0, 0, 0, 0, 0, 0, 0};
+    if (st.count == 1) {  // a node or an exact solve: the numbers themselves
+      s = si;
+      t = ta;
+    } else {
+      accumulate(s, si, wa, wb);
+      accumulate(t, ta, wa, wb);
+    }
+  }
   RadiationMatrices out;
   out.encounter_frequency = out.solved_frequency = w;
-  const SectionSet& set = sections_at(w);
-  const StripIntegrals s = integrate_strips(strips_, cog_, [&](std::size_t i) -> const SectionCoefficients* {
-    return set.solutions[i] ? &set.solutions[i]->coefficients() : nullptr;
-  });
-  // Transom (aft end) section coefficients, STF's a^A, b^A at x_A: those of the
-  // aftmost strip, the nearest section solved.
-  SectionAtG t{0, 0, 0, 0, 0, 0, 0, 0};
-  if (transom_ >= 0 && set.solutions[transom_] && transom_decision(speed).applied)
-    t = at_g(set.solutions[transom_]->coefficients(), cog_.z());
   out.added_mass(surge, surge) = options_.surge_added_mass_fraction * displaced_mass_;
   assemble_radiation(s, t, x_aft_ - cog_.x(), speed, w, out.added_mass, out.damping);
   return out;
@@ -614,13 +719,53 @@ WaveExcitation StripTheory::excitation(double wave_frequency, double heading_rad
   const double we = wave_frequency - k * speed * cb;  // encounter frequency (seed eq. 3.29)
   WaveExcitation out;
   if (speed == 0.0) {
-    out = excitation_solved_at(wave_frequency, heading_rad, speed, wave_frequency);
+    out = excitation_solved_at(wave_frequency, heading_rad, speed, wave_frequency).strips;
   } else {
-    const Stencil st = encounter_stencil(solve_frequency(we), speed);
-    for (int a = 0; a < st.count; ++a) {
-      const WaveExcitation f = excitation_solved_at(wave_frequency, heading_rad, speed, st.node[a]);
-      out.froude_krylov += st.weight[a] * f.froude_krylov;
-      out.diffraction += st.weight[a] * f.diffraction;
+    const double w = solve_frequency(we);
+    const Stencil st = encounter_stencil(w, speed);
+    // The sums over the strips at the nodes: the Froude-Krylov force with the
+    // Lagrange weights; the diffraction, rho g k (omega_e / omega_0) times an
+    // integral of the radiation potentials at omega_e (SectionSolution,
+    // close_fit.cpp), as diffraction / omega_e (scaled_weight), all but its
+    // surge part (the Morison term, the same at every node), which keeps the
+    // weights' sum, 1. STF's speed terms -U/(i omega_e) int h3 and
+    // +U/(i omega_e) int h2 (eqs. 38-41) and the transom's are then taken at w
+    // itself.
+    ExcitationAtNode sum;
+    if (st.count == 1) {  // a node or an exact solve: the numbers themselves
+      sum = excitation_solved_at(wave_frequency, heading_rad, speed, st.node[0]);
+    } else {
+      double scaled_sum = 0.0;
+      for (int a = 0; a < st.count; ++a) {
+        const auto n = static_cast<std::size_t>(a);
+        const ExcitationAtNode f = excitation_solved_at(wave_frequency, heading_rad, speed, st.node[n]);
+        const double wd = scaled_weight(st.weight[n], st.node[n], w);
+        sum.strips.froude_krylov += st.weight[n] * f.strips.froude_krylov;
+        sum.strips.diffraction += wd * f.strips.diffraction;
+        sum.h2_sum += wd * f.h2_sum;
+        sum.h3_sum += wd * f.h3_sum;
+        sum.transom += wd * f.transom;
+        scaled_sum += wd;
+        if (a == 0) {
+          sum.morison = f.morison;
+          sum.with_transom = f.with_transom;
+        }
+      }
+      sum.strips.diffraction += (1.0 - scaled_sum) * sum.morison;
+    }
+    out = sum.strips;
+    // STF eqs. 38-41: the forward-speed parts of the diffraction, -U/(i omega_e)
+    // int h3 in pitch and +U/(i omega_e) int h2 in yaw, plus the transom terms.
+    const cd u = speed / (I * w);
+    out.diffraction(pitch) -= u * sum.h3_sum;
+    out.diffraction(yaw) += u * sum.h2_sum;
+    if (sum.with_transom) {
+      const double xa = x_aft_ - cog_.x();
+      out.diffraction(sway) += u * sum.transom[0];
+      out.diffraction(heave) += u * sum.transom[1];
+      out.diffraction(roll) += u * sum.transom[2];
+      out.diffraction(pitch) -= u * xa * sum.transom[1];
+      out.diffraction(yaw) += u * xa * sum.transom[0];
     }
   }
   if (we < 0.0) {
@@ -631,16 +776,18 @@ WaveExcitation StripTheory::excitation(double wave_frequency, double heading_rad
   return out;
 }
 
-WaveExcitation StripTheory::excitation_solved_at(double wave_frequency, double heading_rad, double speed,
-                                                 double w) const {
+StripTheory::ExcitationAtNode StripTheory::excitation_solved_at(double wave_frequency, double heading_rad,
+                                                               double speed, double w) const {
   const double k = wavenumber(wave_frequency, env_);
   const double cb = std::cos(heading_rad);
   const SectionSet& set = sections_at(w);
   const double zg = cog_.z();
   const double rg = env_.rho * env_.g;
 
-  WaveExcitation out;
-  cd h2_sum = 0.0, h3_sum = 0.0;  // int h dx, for STF's speed terms in pitch and yaw
+  ExcitationAtNode node;
+  WaveExcitation& out = node.strips;
+  cd& h2_sum = node.h2_sum;  // int h dx, for STF's speed terms in pitch and yaw
+  cd& h3_sum = node.h3_sum;
   // Strips of the same section share its solution (solve_frequencies), and so
   // its wave force: evaluated once per distinct section, taken by the others
   // (the same function of the same solution, so the same numbers). On a barge's
@@ -681,32 +828,23 @@ WaveExcitation StripTheory::excitation_solved_at(double wave_frequency, double h
     const cd fk1 = I * k * cb * rg * s.section.area * pressure_depth_factor(k, s.section.centroid.z(), env_) * w0;
     out.froude_krylov(surge) += fk1;
     out.diffraction(surge) += options_.surge_added_mass_fraction * fk1;
+    node.morison(surge) += options_.surge_added_mass_fraction * fk1;
     // Its moment about G, (r x F)_y = (z_c - z_G) F1: in long waves it turns the
     // pitch moment into the wave slope times the whole C55, rho g (I_L + V (z_B - z_G)).
     const double arm = s.section.centroid.z() - zg;
     out.froude_krylov(pitch) += arm * fk1;
     out.diffraction(pitch) += arm * options_.surge_added_mass_fraction * fk1;
+    node.morison(pitch) += arm * options_.surge_added_mass_fraction * fk1;
   }
-  if (speed != 0.0) {
-    // STF eqs. 38-41: the forward-speed parts of the diffraction, -U/(i omega_e)
-    // int h3 in pitch and +U/(i omega_e) int h2 in yaw, plus the transom terms.
-    const cd u = speed / (I * w);
-    out.diffraction(pitch) -= u * h3_sum;
-    out.diffraction(yaw) += u * h2_sum;
-    if (transom_ >= 0 && set.solutions[transom_] && transom_decision(speed).applied) {
-      const SectionWaveForce f = set.solutions[transom_]->wave_force_at_speed(heading_rad, wave_frequency);
-      const cd phase = std::exp(-I * k * x_aft_ * cb);
-      const double xa = x_aft_ - cog_.x();
-      const cd h2 = f.diffraction[section_mode::sway] * phase, h3 = f.diffraction[section_mode::heave] * phase;
-      const cd h4 = (f.diffraction[section_mode::roll] + zg * f.diffraction[section_mode::sway]) * phase;
-      out.diffraction(sway) += u * h2;
-      out.diffraction(heave) += u * h3;
-      out.diffraction(roll) += u * h4;
-      out.diffraction(pitch) -= u * xa * h3;
-      out.diffraction(yaw) += u * xa * h2;
-    }
+  if (speed != 0.0 && transom_ >= 0 && set.solutions[transom_] && transom_decision(speed).applied) {
+    // The transom's wave force at x_A for STF's end terms (excitation).
+    const SectionWaveForce f = set.solutions[transom_]->wave_force_at_speed(heading_rad, wave_frequency);
+    const cd phase = std::exp(-I * k * x_aft_ * cb);
+    node.with_transom = true;
+    node.transom << f.diffraction[section_mode::sway] * phase, f.diffraction[section_mode::heave] * phase,
+        (f.diffraction[section_mode::roll] + zg * f.diffraction[section_mode::sway]) * phase;
   }
-  return out;
+  return node;
 }
 
 }  // namespace seastrip

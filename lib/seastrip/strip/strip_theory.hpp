@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <complex>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -71,12 +72,15 @@ struct StripTheoryOptions {
   double surge_added_mass_fraction = 0.05;
   // With forward speed every heading meets the waves at its own encounter
   // frequencies (13 headings x 100 frequencies are ~1000 distinct omega_e), so
-  // the sections are solved on a grid of encounter frequencies and the
-  // integrated A, B and F are interpolated between its nodes by 4-point
-  // Lagrange in ln omega. `step` is the grid's relative step where the
-  // sectional coefficients change most (K d ~ 0.1-0.25, d the draft or
-  // half-breadth of the largest section); it grows as the square root of the
-  // frequency's distance from there, to at most 5 times `step`, where the
+  // the sections are solved on a grid of encounter frequencies and A, B and F
+  // are interpolated between its nodes by 4-point Lagrange (the strip
+  // integrals of a, of b / omega_e and of the diffraction force / omega_e,
+  // with STF's speed terms applied at omega_e itself), in ln omega, and in
+  // 1/omega^2 where the stencil lies above K d = 1. `step` is the grid's
+  // relative step where the sectional coefficients change most (K d ~
+  // 0.1-0.25, d the draft or half-breadth of the largest section); it grows
+  // linearly with the frequency above there, to at most 15 times `step`, and
+  // as (omega_l / omega)^1.25 below, to at most 20 times, where the
   // coefficients flatten towards their low- and high-frequency forms
   // (strip_theory.cpp, encounter_grid). The coefficients are smooth in omega
   // (irregular frequencies are suppressed): at the default 2% the RAOs differ
@@ -231,19 +235,37 @@ class StripTheory {
     std::vector<std::shared_ptr<const SectionSolution>> solutions;
   };
   const SectionSet& sections_at(double frequency) const;
-  // A, B and F with the sections solved at frequency w (> 0), the encounter
-  // frequency as the STF terms see it.
-  RadiationMatrices radiation_solved_at(double w, double speed) const;
-  WaveExcitation excitation_solved_at(double wave_frequency, double heading_rad, double speed, double w) const;
   // The grid nodes and Lagrange weights for interpolating at w (speed > 0);
   // one node with weight 1 when w is a node or interpolation is off.
   struct Stencil {
     int count = 1;
     std::array<double, 4> node{}, weight{1.0, 0.0, 0.0, 0.0};
   };
-  Stencil encounter_stencil(double w) const;
-  // encounter_stencil, or the frequency itself at a speed planned exact.
-  Stencil encounter_stencil(double w, double speed) const;
+  // On the grid's nodes up to index `last`.
+  Stencil encounter_stencil(double w, std::size_t last) const;
+  // At speed U: the frequency itself at a speed planned exact (unless
+  // `planned` is false: plan_frequencies asking which nodes the grid needs),
+  // else encounter_stencil on the nodes plan_frequencies allowed the speed.
+  Stencil encounter_stencil(double w, double speed, bool planned = true) const;
+  // A and B with the sections solved at frequency w (> 0), the encounter
+  // frequency as the STF terms see it; or interpolated between the nodes of a
+  // stencil for w.
+  RadiationMatrices radiation_solved_at(double w, double speed) const;
+  RadiationMatrices radiation_solved_at(const Stencil& stencil, double w, double speed) const;
+  // The excitation's sums over the strips with the sections solved at w, less
+  // STF's speed terms, which excitation() adds at the encounter frequency
+  // itself: the wave forces of the strips (and the surge estimate), the
+  // diffraction's node-independent part (the surge Morison term and its pitch
+  // moment, in strips.diffraction too), int h2 dx, int h3 dx, and the
+  // transom's h2, h3, h4 (sway, heave, roll about G) at x_A where its terms apply.
+  struct ExcitationAtNode {
+    WaveExcitation strips;
+    Vector6cd morison = Vector6cd::Zero();
+    std::complex<double> h2_sum = 0.0, h3_sum = 0.0;
+    bool with_transom = false;
+    Eigen::Vector3cd transom = Eigen::Vector3cd::Zero();
+  };
+  ExcitationAtNode excitation_solved_at(double wave_frequency, double heading_rad, double speed, double w) const;
   // Solves the frequencies not yet cached, strip-frequency pairs on all cores;
   // warnings recorded in the order of `frequencies`.
   void solve_frequencies(const std::vector<double>& frequencies) const;
@@ -266,9 +288,12 @@ class StripTheory {
   // The encounter-frequency grid's nodes omega_j (ascending; empty with no
   // step) and their logarithms, where the stencils interpolate.
   std::vector<double> grid_, grid_log_;
+  // Stencils with all their nodes at or above this interpolate in 1/omega^2.
+  double grid_high_frequency_ = std::numeric_limits<double>::infinity();
   mutable std::mutex mutex_;
   mutable std::map<double, std::unique_ptr<SectionSet>> cache_;
   mutable std::set<double> exact_speeds_;  // speeds plan_frequencies chose exact solves for
+  mutable std::map<double, std::size_t> last_node_;  // per planned speed, the highest grid node its stencils use
   mutable std::vector<std::string> warnings_;
   // The lines in warnings_, to keep each once: kept with it rather than made
   // again from it at every solve_frequencies call (with a warning per strip and
