@@ -34,7 +34,8 @@ BENCHMARK_CAPTURE(BM_FullRun, closefit, "closefit")->Unit(benchmark::kMillisecon
 // its own encounter frequencies (~1200 distinct omega_e here); the sections
 // are solved on a grid of encounter frequencies and interpolated
 // (StripTheoryOptions::encounter_frequency_step; 2% where the coefficients
-// change most, growing to 10% away from there).
+// change most, growing linearly with the frequency to 15 times that above
+// there and to 20 times below).
 void BM_FullRunTwoSpeeds(benchmark::State& state) {
   const auto model = make_section_model("closefit");
   SeakeepingInput in = wigley().input;

@@ -102,7 +102,7 @@ TEST_P(ForwardSpeed, EncounterGridInterpolation) {
   // grid this was measured at 2e-5 (close-fit, fixed panels) to 6e-5 (Lewis,
   // whose adaptive multipole truncation adds ~1e-6 wiggles), and 2e-4 at 2%.
   // On today's grid (2% where the coefficients turn, growing linearly with
-  // the frequency above there up to 30%, interpolated in 1/omega^2 above
+  // the frequency above there up to 15x (35% apart), interpolated in 1/omega^2 above
   // K d = 1, b and the diffraction force as b / omega_e and F_D / omega_e,
   // STF's speed terms at omega_e itself: strip_theory.cpp, encounter_grid):
   // forces 3e-15 (half-circle, whose diffraction force is omega_e times a
@@ -254,7 +254,7 @@ TEST_P(ForwardSpeed, PlannedStencilsReachOneNodeAboveTheHighestFrequency) {
   // A planned speed's stencils use no node above the first one at or above
   // its highest encounter frequency (those of the top interval lean down):
   // with the grid's wide steps at high omega_e a centred stencil would solve
-  // the sections two nodes, up to 1.7 times, above the highest frequency
+  // the sections two nodes, up to 1.8 times, above the highest frequency
   // asked, beyond what a method may solve (the half-circle's K B/2 = 200;
   // the S-175 at 20 kn up to omega = 2.51 rad/s hit it). Without the limit
   // (the same frequencies unplanned) the centred stencils reach two nodes.

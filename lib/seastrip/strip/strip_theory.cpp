@@ -289,7 +289,7 @@ struct EncounterGrid {
 //   Lagrange takes exactly to degree 3 (in ln omega even the first term,
 //   (K d)^-1 = e^{-2 ln omega} / ..., leaves an error of 16 h^4 / 24 of it);
 // so the step grows, linearly in omega above omega_c, as (omega_l/omega)^1.25
-// below, to at most 15 times `step` above (30% at the default 2%) and 20
+// below, to at most 15 times `step` above (nodes 35% apart at the default 2%) and 20
 // times below; the growth laws and caps are the ones measured to keep the
 // tests' errors (tests/strip/test_forward_speed.cpp) below their bounds by
 // about 2x (docs/performance.md). On the S-175 (40 strips, 36 omega, 7
