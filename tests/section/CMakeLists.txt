@@ -10,6 +10,8 @@ seastrip_test(test_lewis_radiation SOURCES test_lewis_radiation.cpp LINK seastri
 seastrip_test(test_lewis_wave_force SOURCES test_lewis_wave_force.cpp LINK seastrip_section VALIDATION)
 # The least squares against its earlier form (a regression reference, not validation).
 seastrip_test(test_lewis_least_squares SOURCES test_lewis_least_squares.cpp LINK seastrip_section)
+# The wave force interpolated between solutions, shared geometry against one by one.
+seastrip_test(test_weighted_wave_force SOURCES test_weighted_wave_force.cpp LINK seastrip_section)
 seastrip_test(test_half_circle SOURCES test_half_circle.cpp LINK seastrip_section)
 # Asymmetric contours (full solve), twin hulls, submerged loops.
 seastrip_test(test_closefit_multi SOURCES test_closefit_multi.cpp LINK seastrip_section)

@@ -1587,21 +1587,62 @@ SectionWaveForce CloseFitSolution::wave_force_at_speed(double heading_rad, doubl
   // cosh k(z + h) / cosh kh (pressure, n_y) and sinh k(z + h) / cosh kh (its
   // z-derivative / k, n_z), k from omega_0^2 = g k tanh kh, and rho g k = rho
   // omega_0^2 / tanh kh; both factors as (e^{kz} +- e^{-2kh} e^{-kz}) / (1 + e^{-2kh}).
-  const CloseFitSection& sec = *section_;
-  const double omega_e = coefficients_.omega;
-  const double omega_0 = wave_frequency;
-  const bool finite = std::isfinite(depth_);
+  const double k = incident_wavenumber(wave_frequency);
+  const double diffraction_factor = rho_ * g_ * k * coefficients_.omega / wave_frequency;  // rho omega^2 = rho g k without speed, deep
+  return panel_wave_force(heading_rad, k, diffraction_factor, 1.0,
+                          [this](Index i, Index j) { return potential_(i, j); });
+}
+
+SectionWaveForce CloseFitSolution::weighted_wave_force_at_speed(std::span<const WeightedSolution> stencil,
+                                                                double heading_rad, double wave_frequency) const {
+  // Solutions on this panelling in the same water share the incident wave's
+  // panel integrals and Froude-Krylov force; their diffraction forces are one
+  // integral of the weighted sum of their potentials (times each one's factor
+  // rho g k omega_e / omega_0).
+  std::vector<const CloseFitSolution*> same;
+  double froude_krylov_weight = 0.0;
+  for (const WeightedSolution& n : stencil) {
+    const auto* c = dynamic_cast<const CloseFitSolution*>(n.solution);
+    if (!c || c->section_ != section_ || !(c->depth_ == depth_ || (std::isinf(c->depth_) && std::isinf(depth_))) ||
+        c->rho_ != rho_ || c->g_ != g_)
+      return SectionSolution::weighted_wave_force_at_speed(stencil, heading_rad, wave_frequency);
+    same.push_back(c);
+    froude_krylov_weight += n.froude_krylov_weight;
+  }
+  const double k = incident_wavenumber(wave_frequency);
+  const double scale = rho_ * g_ * k / wave_frequency;
+  std::vector<double> weight(stencil.size());
+  for (std::size_t n = 0; n < stencil.size(); ++n)
+    weight[n] = stencil[n].diffraction_weight * scale * same[n]->coefficients_.omega;
+  return panel_wave_force(heading_rad, k, 1.0, froude_krylov_weight, [&](Index i, Index j) {
+    cd sum = 0.0;
+    for (std::size_t n = 0; n < same.size(); ++n) sum += weight[n] * same[n]->potential_(i, j);
+    return sum;
+  });
+}
+
+double CloseFitSolution::incident_wavenumber(double wave_frequency) const {
+  if (!std::isfinite(depth_)) return wave_frequency * wave_frequency / g_;
   Environment env;
   env.rho = rho_;
   env.g = g_;
   env.depth = depth_;
-  const double k = finite ? wavenumber(omega_0, env) : omega_0 * omega_0 / g_;
+  return wavenumber(wave_frequency, env);
+}
+
+template <class Potential>
+SectionWaveForce CloseFitSolution::panel_wave_force(double heading_rad, double k, double diffraction_factor,
+                                                    double froude_krylov_weight, const Potential& potential) const {
+  // (wave_force_at_speed: the incident wave's panel integrals on this panelling,
+  // the Froude-Krylov force times froude_krylov_weight, and the diffraction
+  // force with potential(i, j) of mode j at panel i times diffraction_factor.)
+  const CloseFitSection& sec = *section_;
+  const bool finite = std::isfinite(depth_);
   const double e2 = finite ? std::exp(-2.0 * k * depth_) : 0.0;
   const double normalise = 1.0 / (1.0 + e2);
   const double ky = k * std::sin(heading_rad);
   const double rho_g = rho_ * g_;
   const double sin_beta = std::sin(heading_rad);
-  const double diffraction_factor = rho_g * k * omega_e / omega_0;  // rho omega^2 = rho g k without speed, deep
   SectionWaveForce force;
   const Index N = sec.body_panels();
   const int images = sec.mirrored() ? 2 : 1;
@@ -1641,11 +1682,13 @@ SectionWaveForce CloseFitSolution::wave_force_at_speed(double heading_rad, doubl
       force.froude_krylov[section_mode::heave] += -rho_g * nz * pressure;
       force.froude_krylov[section_mode::roll] += -rho_g * n4 * pressure;
       const cd w = diffraction_factor * (nz * vertical - cd(0.0, sin_beta * ny) * pressure);
-      force.diffraction[section_mode::sway] += s * potential_(i, section_mode::sway) * w;
-      force.diffraction[section_mode::heave] += potential_(i, section_mode::heave) * w;
-      force.diffraction[section_mode::roll] += s * potential_(i, section_mode::roll) * w;
+      force.diffraction[section_mode::sway] += s * potential(i, section_mode::sway) * w;
+      force.diffraction[section_mode::heave] += potential(i, section_mode::heave) * w;
+      force.diffraction[section_mode::roll] += s * potential(i, section_mode::roll) * w;
     }
   }
+  if (froude_krylov_weight != 1.0)
+    for (cd& f : force.froude_krylov) f *= froude_krylov_weight;
   return force;
 }
 

@@ -209,6 +209,11 @@ class CloseFitSolution final : public SectionSolution {
   // frequency, incident wave of its own frequency omega_0 and wavenumber
   // (omega_0^2 = g k tanh kh in finite depth).
   SectionWaveForce wave_force_at_speed(double heading_rad, double wave_frequency) const override;
+  // Solutions on one panelling (the stencil's, when their frequencies take the
+  // same panel level) share the incident wave's integrals; others are
+  // evaluated one by one (SectionSolution).
+  SectionWaveForce weighted_wave_force_at_speed(std::span<const WeightedSolution> stencil, double heading_rad,
+                                                double wave_frequency) const override;
   // A section that is not mirror-symmetric says so: its heave couples with sway
   // and roll (a23, a34, b23, b34 in the coefficients), which a consumer reading
   // only the symmetric set a22..b24 would miss.
@@ -249,6 +254,14 @@ class CloseFitSolution final : public SectionSolution {
 
  private:
   friend class CloseFit;
+  // The incident wave's wavenumber at omega_0 in this solution's water.
+  double incident_wavenumber(double wave_frequency) const;
+  // The panel loop of the wave force (close_fit.cpp): potential(i, j) is mode
+  // j's potential at body panel i, taken times diffraction_factor; the
+  // Froude-Krylov force comes times froude_krylov_weight.
+  template <class Potential>
+  SectionWaveForce panel_wave_force(double heading_rad, double k, double diffraction_factor,
+                                    double froude_krylov_weight, const Potential& potential) const;
   std::shared_ptr<const CloseFitSection> section_;
   SectionCoefficients coefficients_;
   Eigen::Matrix3d added_mass_ = Eigen::Matrix3d::Zero(), damping_ = Eigen::Matrix3d::Zero();

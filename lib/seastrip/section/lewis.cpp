@@ -569,14 +569,57 @@ class LewisSolution final : public SectionSolution {
   // wave, so omega^2 above becomes omega_e omega_0 (STF's rho omega_0 times their
   // unit-displacement potential, i.e. omega_e times ours per unit velocity).
   SectionWaveForce wave_force_at_speed(double heading_rad, double wave_frequency) const override {
+    const double factor = coefficients_.omega * wave_frequency * env_.rho;
+    return node_wave_force(heading_rad, wave_frequency, factor, 1.0, [this](std::size_t i) {
+      return std::array<cd, 3>{nodes_[i].phi2, nodes_[i].phi3, nodes_[i].phi4};
+    });
+  }
+
+  // Solutions of one form share its contour's nodes (the quadrature does not
+  // depend on the frequency): the incident wave and the Froude-Krylov force are
+  // taken there once, the diffraction from the weighted sum of the potentials
+  // (each times its omega_e omega_0 rho).
+  SectionWaveForce weighted_wave_force_at_speed(std::span<const WeightedSolution> stencil, double heading_rad,
+                                                double wave_frequency) const override {
+    std::vector<const LewisSolution*> same;
+    std::vector<double> weight;
+    double froude_krylov_weight = 0.0;
+    for (const WeightedSolution& n : stencil) {
+      const auto* l = dynamic_cast<const LewisSolution*>(n.solution);
+      if (!l || !l->on_the_same_nodes(*this))
+        return SectionSolution::weighted_wave_force_at_speed(stencil, heading_rad, wave_frequency);
+      same.push_back(l);
+      weight.push_back(n.diffraction_weight * l->coefficients_.omega * wave_frequency * env_.rho);
+      froude_krylov_weight += n.froude_krylov_weight;
+    }
+    return node_wave_force(heading_rad, wave_frequency, 1.0, froude_krylov_weight, [&](std::size_t i) {
+      std::array<cd, 3> sum{};
+      for (std::size_t n = 0; n < same.size(); ++n) {
+        const NodeData& d = same[n]->nodes_[i];
+        sum[0] += weight[n] * d.phi2;
+        sum[1] += weight[n] * d.phi3;
+        sum[2] += weight[n] * d.phi4;
+      }
+      return sum;
+    });
+  }
+
+ private:
+  // The node loop of the wave force: potential(i) gives the potentials (sway,
+  // heave, roll) at port node i, taken times factor; the Froude-Krylov force
+  // comes times froude_krylov_weight.
+  template <class Potential>
+  SectionWaveForce node_wave_force(double heading_rad, double wave_frequency, double factor,
+                                   double froude_krylov_weight, const Potential& potential) const {
     const double omega = wave_frequency;
     const double k = omega * omega / env_.g;
     const double sb = std::sin(heading_rad);
     const double q = k * sb;
     const double rho = env_.rho;
-    const double factor = coefficients_.omega * omega * rho;
     SectionWaveForce f;
-    for (const NodeData& n : nodes_) {
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const NodeData& n = nodes_[i];
+      const std::array<cd, 3> phi = potential(i);
       // e^{kz - i q y} on the port side; the starboard node (-y) has the
       // conjugate phase: one exp and one sincos per node, not two complex exps.
       const double amplitude = std::exp(k * n.z), c = std::cos(q * n.y), s = std::sin(q * n.y);
@@ -585,7 +628,7 @@ class LewisSolution final : public SectionSolution {
         // Normals (into the fluid) times ds on this side: n_y flips, n_z does not,
         // n_4 = y n_z - z n_y flips.
         const double ny = side * n.w_dz, nz = -n.w_dy, n4 = -side * n.w_dr;
-        const cd phi2 = side * n.phi2, phi3 = n.phi3, phi4 = side * n.phi4;
+        const cd phi2 = side * phi[0], phi3 = phi[1], phi4 = side * phi[2];
         f.froude_krylov[section_mode::sway] -= rho * env_.g * e * ny;
         f.froude_krylov[section_mode::heave] -= rho * env_.g * e * nz;
         f.froude_krylov[section_mode::roll] -= rho * env_.g * e * n4;
@@ -595,10 +638,20 @@ class LewisSolution final : public SectionSolution {
         f.diffraction[section_mode::roll] += w * phi4;
       }
     }
+    if (froude_krylov_weight != 1.0)
+      for (cd& x : f.froude_krylov) x *= froude_krylov_weight;
     return f;
   }
+  // The same contour nodes (the same form, so the same quadrature).
+  bool on_the_same_nodes(const LewisSolution& other) const {
+    if (other.nodes_.size() != nodes_.size() || other.env_.rho != env_.rho || other.env_.g != env_.g) return false;
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const NodeData &a = nodes_[i], &b = other.nodes_[i];
+      if (a.y != b.y || a.z != b.z || a.w_dy != b.w_dy || a.w_dz != b.w_dz || a.w_dr != b.w_dr) return false;
+    }
+    return true;
+  }
 
- private:
   struct NodeData {
     double y = 0.0, z = 0.0;           // port-side node [m]
     double w_dy = 0.0, w_dz = 0.0, w_dr = 0.0;  // weight times dy, dz, d(r^2/2) [m, m, m^2]

@@ -84,6 +84,17 @@ struct SectionWaveForce {
 // coefficients, plus whatever the method keeps (e.g. radiation potentials on the
 // panels) to evaluate the wave force for any number of headings cheaply,
 // without solving again.
+class SectionSolution;
+
+// One solution of a stencil that interpolates between solutions of one section
+// at nearby encounter frequencies (strip theory's encounter-frequency grid,
+// strip/strip_theory.hpp), with its weights for the Froude-Krylov and for the
+// diffraction force.
+struct WeightedSolution {
+  const SectionSolution* solution = nullptr;
+  double froude_krylov_weight = 0.0, diffraction_weight = 0.0;
+};
+
 class SectionSolution {
  public:
   virtual ~SectionSolution() = default;
@@ -102,6 +113,16 @@ class SectionSolution {
                   "different from the wave frequency)");
     return wave_force(heading_rad);
   }
+  // The stencil's weighted sum at one wave: the Froude-Krylov forces
+  // sum_n froude_krylov_weight_n F^FK_n and the diffraction forces
+  // sum_n diffraction_weight_n F^D_n of wave_force_at_speed(heading_rad,
+  // wave_frequency), the solutions all of this one's section. The default
+  // evaluates each solution; a method whose solutions share their geometry takes
+  // the incident wave's integrals over it once and the diffraction from the
+  // weighted sum of the potentials (close-fit on one panelling, Lewis on one
+  // contour), equal to rounding: the force is linear in the potentials.
+  virtual SectionWaveForce weighted_wave_force_at_speed(std::span<const WeightedSolution> stencil,
+                                                        double heading_rad, double wave_frequency) const;
   // Warnings as data (e.g. a Lewis form fitted with a moved sigma, a series that
   // did not converge); the caller adds which strip it was. Empty by default.
   virtual std::vector<std::string> warnings() const { return {}; }

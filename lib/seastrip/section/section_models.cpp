@@ -24,6 +24,19 @@ class SectionCopy final : public PreparedSection {
 
 }  // namespace
 
+SectionWaveForce SectionSolution::weighted_wave_force_at_speed(std::span<const WeightedSolution> stencil,
+                                                               double heading_rad, double wave_frequency) const {
+  SectionWaveForce sum;
+  for (const WeightedSolution& n : stencil) {
+    const SectionWaveForce f = n.solution->wave_force_at_speed(heading_rad, wave_frequency);
+    for (std::size_t j = 0; j < 3; ++j) {
+      sum.froude_krylov[j] += n.froude_krylov_weight * f.froude_krylov[j];
+      sum.diffraction[j] += n.diffraction_weight * f.diffraction[j];
+    }
+  }
+  return sum;
+}
+
 std::unique_ptr<PreparedSection> SectionModel::prepare_section(const Section& section) const {
   return std::make_unique<SectionCopy>(*this, section);
 }

@@ -702,40 +702,28 @@ WaveExcitation StripTheory::excitation(double wave_frequency, double heading_rad
   const double we = wave_frequency - k * speed * cb;  // encounter frequency (seed eq. 3.29)
   WaveExcitation out;
   if (speed == 0.0) {
-    out = excitation_solved_at(wave_frequency, heading_rad, speed, wave_frequency).strips;
+    const ExcitationNode node{wave_frequency, 1.0, 1.0};
+    out = excitation_solved_at(wave_frequency, heading_rad, speed, std::span(&node, 1)).strips;
   } else {
     const double w = solve_frequency(we);
     const Stencil st = encounter_stencil(w, speed);
-    // The sums over the strips at the nodes: the Froude-Krylov force with the
-    // Lagrange weights; the diffraction, rho g k (omega_e / omega_0) times an
-    // integral of the radiation potentials at omega_e (SectionSolution,
-    // close_fit.cpp), as diffraction / omega_e (scaled_weight), all but its
-    // surge part (the Morison term, the same at every node), which keeps the
-    // weights' sum, 1. STF's speed terms -U/(i omega_e) int h3 and
-    // +U/(i omega_e) int h2 (eqs. 38-41) and the transom's are then taken at w
-    // itself.
-    ExcitationAtNode sum;
-    if (st.count == 1) {  // a node or an exact solve: the numbers themselves
-      sum = excitation_solved_at(wave_frequency, heading_rad, speed, st.node[0]);
-    } else {
-      double scaled_sum = 0.0;
-      for (int a = 0; a < st.count; ++a) {
-        const auto n = static_cast<std::size_t>(a);
-        const ExcitationAtNode f = excitation_solved_at(wave_frequency, heading_rad, speed, st.node[n]);
-        const double wd = scaled_weight(st.weight[n], st.node[n], w);
-        sum.strips.froude_krylov += st.weight[n] * f.strips.froude_krylov;
-        sum.strips.diffraction += wd * f.strips.diffraction;
-        sum.h2_sum += wd * f.h2_sum;
-        sum.h3_sum += wd * f.h3_sum;
-        sum.transom += wd * f.transom;
-        scaled_sum += wd;
-        if (a == 0) {
-          sum.morison = f.morison;
-          sum.with_transom = f.with_transom;
-        }
-      }
-      sum.strips.diffraction += (1.0 - scaled_sum) * sum.morison;
+    // The sums over the strips at the stencil's nodes: the Froude-Krylov force
+    // with the Lagrange weights; the diffraction, rho g k (omega_e / omega_0)
+    // times an integral of the radiation potentials at omega_e (SectionSolution,
+    // close_fit.cpp), as diffraction / omega_e (scaled_weight). The surge
+    // Morison term, the same at every node, is taken once. STF's speed terms
+    // -U/(i omega_e) int h3 and +U/(i omega_e) int h2 (eqs. 38-41) and the
+    // transom's are then taken at w itself. (A node or an exact solve: the
+    // numbers themselves, weights 1.)
+    std::array<ExcitationNode, 4> nodes{};
+    for (int a = 0; a < st.count; ++a) {
+      const auto n = static_cast<std::size_t>(a);
+      nodes[n] = st.count == 1 ? ExcitationNode{st.node[0], 1.0, 1.0}
+                               : ExcitationNode{st.node[n], st.weight[n], scaled_weight(st.weight[n], st.node[n], w)};
     }
+    const ExcitationSums sum =
+        excitation_solved_at(wave_frequency, heading_rad, speed,
+                             std::span<const ExcitationNode>(nodes.data(), static_cast<std::size_t>(st.count)));
     out = sum.strips;
     // STF eqs. 38-41: the forward-speed parts of the diffraction, -U/(i omega_e)
     // int h3 in pitch and +U/(i omega_e) int h2 in yaw, plus the transom terms.
@@ -759,15 +747,34 @@ WaveExcitation StripTheory::excitation(double wave_frequency, double heading_rad
   return out;
 }
 
-StripTheory::ExcitationAtNode StripTheory::excitation_solved_at(double wave_frequency, double heading_rad,
-                                                               double speed, double w) const {
+StripTheory::ExcitationSums StripTheory::excitation_solved_at(double wave_frequency, double heading_rad,
+                                                             double speed, std::span<const ExcitationNode> nodes) const {
   const double k = wavenumber(wave_frequency, env_);
   const double cb = std::cos(heading_rad);
-  const SectionSet& set = sections_at(w);
+  std::array<const SectionSet*, 4> sets{};
+  for (std::size_t n = 0; n < nodes.size(); ++n) sets[n] = &sections_at(nodes[n].frequency);
+  const SectionSet& set = *sets[0];
+  // Strip i's wave force: one solution's own, or the stencil's weighted sum.
+  const auto wave_force = [&](std::size_t i) {
+    if (nodes.size() == 1)
+      return speed == 0.0 ? set.solutions[i]->wave_force(heading_rad)
+                          : set.solutions[i]->wave_force_at_speed(heading_rad, wave_frequency);
+    std::array<WeightedSolution, 4> stencil{};
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+      stencil[n] = {sets[n]->solutions[i].get(), nodes[n].froude_krylov_weight, nodes[n].diffraction_weight};
+    return set.solutions[i]->weighted_wave_force_at_speed(std::span(stencil.data(), nodes.size()), heading_rad,
+                                                         wave_frequency);
+  };
+  // (Strips i and j share their wave force where they share every node's solution.)
+  const auto same_solutions = [&](std::size_t i, std::size_t j) {
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+      if (sets[n]->solutions[i] != sets[n]->solutions[j]) return false;
+    return true;
+  };
   const double zg = cog_.z();
   const double rg = env_.rho * env_.g;
 
-  ExcitationAtNode node;
+  ExcitationSums node;
   WaveExcitation& out = node.strips;
   cd& h2_sum = node.h2_sum;  // int h dx, for STF's speed terms in pitch and yaw
   cd& h3_sum = node.h3_sum;
@@ -783,11 +790,7 @@ StripTheory::ExcitationAtNode StripTheory::excitation_solved_at(double wave_freq
     const PhaseWeights pw = phase_weights(k * cb, s.x, s.length);
     const cd w0 = pw.w0, wxi = pw.w1 - cog_.x() * pw.w0;
     const std::size_t first = same_section_as_[i];
-    if (first == i || set.solutions[first] != set.solutions[i])
-      forces[i] = speed == 0.0 ? set.solutions[i]->wave_force(heading_rad)
-                               : set.solutions[i]->wave_force_at_speed(heading_rad, wave_frequency);
-    else
-      forces[i] = forces[first];
+    forces[i] = first == i || !same_solutions(first, i) ? wave_force(i) : forces[first];
     const SectionWaveForce& f = forces[i];
     const cd fk4 = f.froude_krylov[section_mode::roll] + zg * f.froude_krylov[section_mode::sway];
     const cd h4 = f.diffraction[section_mode::roll] + zg * f.diffraction[section_mode::sway];
@@ -811,17 +814,15 @@ StripTheory::ExcitationAtNode StripTheory::excitation_solved_at(double wave_freq
     const cd fk1 = I * k * cb * rg * s.section.area * pressure_depth_factor(k, s.section.centroid.z(), env_) * w0;
     out.froude_krylov(surge) += fk1;
     out.diffraction(surge) += options_.surge_added_mass_fraction * fk1;
-    node.morison(surge) += options_.surge_added_mass_fraction * fk1;
     // Its moment about G, (r x F)_y = (z_c - z_G) F1: in long waves it turns the
     // pitch moment into the wave slope times the whole C55, rho g (I_L + V (z_B - z_G)).
     const double arm = s.section.centroid.z() - zg;
     out.froude_krylov(pitch) += arm * fk1;
     out.diffraction(pitch) += arm * options_.surge_added_mass_fraction * fk1;
-    node.morison(pitch) += arm * options_.surge_added_mass_fraction * fk1;
   }
   if (speed != 0.0 && transom_ >= 0 && set.solutions[transom_] && transom_decision(speed).applied) {
     // The transom's wave force at x_A for STF's end terms (excitation).
-    const SectionWaveForce f = set.solutions[transom_]->wave_force_at_speed(heading_rad, wave_frequency);
+    const SectionWaveForce f = wave_force(static_cast<std::size_t>(transom_));
     const cd phase = std::exp(-I * k * x_aft_ * cb);
     node.with_transom = true;
     node.transom << f.diffraction[section_mode::sway] * phase, f.diffraction[section_mode::heave] * phase,

@@ -18,6 +18,7 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -252,20 +253,26 @@ class StripTheory {
   // stencil for w.
   RadiationMatrices radiation_solved_at(double w, double speed) const;
   RadiationMatrices radiation_solved_at(const Stencil& stencil, double w, double speed) const;
-  // The excitation's sums over the strips with the sections solved at w, less
-  // STF's speed terms, which excitation() adds at the encounter frequency
-  // itself: the wave forces of the strips (and the surge estimate), the
-  // diffraction's node-independent part (the surge Morison term and its pitch
-  // moment, in strips.diffraction too), int h2 dx, int h3 dx, and the
-  // transom's h2, h3, h4 (sway, heave, roll about G) at x_A where its terms apply.
-  struct ExcitationAtNode {
+  // The excitation's sums over the strips with the sections solved at the
+  // nodes of a stencil (or at one frequency: one node, weights 1), less STF's
+  // speed terms, which excitation() adds at the encounter frequency itself: the
+  // strips' wave forces (SectionSolution::weighted_wave_force_at_speed: the
+  // Froude-Krylov force with the nodes' froude_krylov_weight, the diffraction
+  // with their diffraction_weight) and the surge estimate, int h2 dx, int h3 dx,
+  // and the transom's h2, h3, h4 (sway, heave, roll about G) at x_A where its
+  // terms apply.
+  struct ExcitationNode {
+    double frequency = 0.0;
+    double froude_krylov_weight = 1.0, diffraction_weight = 1.0;
+  };
+  struct ExcitationSums {
     WaveExcitation strips;
-    Vector6cd morison = Vector6cd::Zero();
     std::complex<double> h2_sum = 0.0, h3_sum = 0.0;
     bool with_transom = false;
     Eigen::Vector3cd transom = Eigen::Vector3cd::Zero();
   };
-  ExcitationAtNode excitation_solved_at(double wave_frequency, double heading_rad, double speed, double w) const;
+  ExcitationSums excitation_solved_at(double wave_frequency, double heading_rad, double speed,
+                                      std::span<const ExcitationNode> nodes) const;
   // Solves the frequencies not yet cached, strip-frequency pairs on all cores;
   // warnings recorded in the order of `frequencies`.
   void solve_frequencies(const std::vector<double>& frequencies) const;
