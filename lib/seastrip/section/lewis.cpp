@@ -13,6 +13,7 @@
 #include "seastrip/core/error.hpp"
 #include "seastrip/section/close_fit.hpp"
 #include "seastrip/section/exponential_integral.hpp"
+#include "seastrip/section/vector_clones.hpp"
 
 namespace seastrip {
 namespace {
@@ -138,6 +139,28 @@ WaveTerms wave_terms(double K, const Node& n) {
   return {pi * std::exp(-K * Q), std::conj(F)};
 }
 
+// x -= tau v (v^T x) with v = [1; essential] (count entries of x, count - 1 of
+// essential): one Householder reflection of the least squares below, compiled
+// for the vector extensions. The dot product in eight partial sums, each in a
+// vector lane (the sums combined in a fixed order: every clone rounds alike);
+// Eigen's dot and update, on the SSE2 baseline, ran two lanes wide and were a
+// third of an S-175 Lewis run.
+SEASTRIP_VECTOR_CLONES void householder_reflect(double* __restrict x, const double* __restrict essential, double tau,
+                                                Eigen::Index count) {
+  const Eigen::Index len = count - 1;
+  double* __restrict rest = x + 1;
+  double partial[8] = {};
+  Eigen::Index i = 0;
+  for (; i + 8 <= len; i += 8)
+    for (int l = 0; l < 8; ++l) partial[l] += essential[i + l] * rest[i + l];
+  for (; i < len; ++i) partial[0] += essential[i] * rest[i];
+  const double dot = ((partial[0] + partial[1]) + (partial[2] + partial[3])) +
+                     ((partial[4] + partial[5]) + (partial[6] + partial[7]));
+  const double w = tau * (x[0] + dot);
+  x[0] -= w;
+  for (i = 0; i < len; ++i) rest[i] -= w * essential[i];
+}
+
 // Least-squares fit of one symmetry class, min || C a + Psi_k p - b || over the
 // complex wave strength C and multipole strengths p, with the real stream-function
 // columns Psi (constant and multipoles), one complex wave column a and real
@@ -228,13 +251,10 @@ class ClassFit {
 
  private:
   // x -= tau_i v_i (v_i^T x) for the reflection of column i, x = rows i.. of a vector.
+  // (x: a column segment, contiguous.)
   template <typename Segment>
   void reflect(Eigen::Index i, Segment&& x) const {
-    const Eigen::Index len = x.size() - 1;
-    const auto essential = qr_.col(i).tail(len);
-    const double w = tau_(i) * (x(0) + essential.dot(x.tail(len)));
-    x(0) -= w;
-    x.tail(len) -= w * essential;
+    householder_reflect(x.data(), qr_.col(i).data() + qr_.rows() - (x.size() - 1), tau_(i), x.size());
   }
 
   Eigen::MatrixXd qr_;          // R above the diagonal, the essential parts of the reflections below
