@@ -14,8 +14,8 @@
 
 namespace seastrip {
 
-#if defined(__GLIBC__) && defined(M_TRIM_THRESHOLD) && defined(M_MMAP_THRESHOLD) && defined(M_ARENA_MAX) && \
-    defined(M_TOP_PAD) && defined(MADV_HUGEPAGE)
+#if defined(__GLIBC__) && defined(M_TRIM_THRESHOLD) && defined(M_MMAP_THRESHOLD) && defined(M_TOP_PAD) && \
+    defined(MADV_HUGEPAGE)
 namespace {
 
 constexpr int trim_threshold = 256 << 20;
@@ -44,9 +44,8 @@ void keep_freed_memory() noexcept {
 #if defined(__GLIBC__) && defined(M_TRIM_THRESHOLD) && defined(M_MMAP_THRESHOLD)
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
-#if defined(M_ARENA_MAX) && defined(M_TOP_PAD) && defined(MADV_HUGEPAGE)
+#if defined(M_TOP_PAD) && defined(MADV_HUGEPAGE)
   static_assert(heap_reserve < trim_threshold);
-  mallopt(M_ARENA_MAX, 1);  // the worker threads allocate from the same (huge-page) heap
   reserve_huge_page_heap();
 #endif
 #endif

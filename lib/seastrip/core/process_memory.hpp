@@ -17,12 +17,14 @@ namespace seastrip {
 // microseconds (11 000 faults, 13% of that run's CPU time, docs/performance.md).
 // So the heap is grown by 192 MB of address space at the start and marked for
 // transparent huge pages (madvise; a 2 MB page per fault where the kernel's THP
-// setting allows it, "madvise" or "always"), and all threads allocate from it
-// (one arena: the section solves allocate a few matrices each, so the threads
-// seldom meet at its lock). Nothing is touched in advance: the resident memory
-// stays what the run uses, in 2 MB steps. glibc's tunable
-// glibc.malloc.hugetlb=1 does the same for every arena but can only be set in
-// the environment before the process starts.
+// setting allows it, "madvise" or "always"). Nothing is touched in advance: the
+// resident memory stays what the run uses, in 2 MB steps. The worker threads
+// keep arenas of their own (glibc's default): with one arena for all, the
+// threads met at its lock, and on two cores the Wigley I Lewis run
+// (bench_seakeeping BM_FullRun/lewis) took 351 ms against 165 ms, the S-175
+// Lewis run 1.28 s of wall time against 0.69 s (docs/performance.md). glibc's
+// tunable glibc.malloc.hugetlb=1 gives every arena huge pages but can only be
+// set in the environment before the process starts.
 //
 // A front end calls it once at the start of main (the CLI; the benchmarks, so
 // that they measure what a run pays). The library never calls it: a process
