@@ -774,10 +774,10 @@ StripTheory::ExcitationSums StripTheory::excitation_solved_at(double wave_freque
   const double zg = cog_.z();
   const double rg = env_.rho * env_.g;
 
-  ExcitationSums node;
-  WaveExcitation& out = node.strips;
-  cd& h2_sum = node.h2_sum;  // int h dx, for STF's speed terms in pitch and yaw
-  cd& h3_sum = node.h3_sum;
+  ExcitationSums sums;
+  WaveExcitation& out = sums.strips;
+  cd& h2_sum = sums.h2_sum;  // int h dx, for STF's speed terms in pitch and yaw
+  cd& h3_sum = sums.h3_sum;
   // Strips of the same section share its solution (solve_frequencies), and so
   // its wave force: evaluated once per distinct section, taken by the others
   // (the same function of the same solution, so the same numbers). On a barge's
@@ -824,11 +824,11 @@ StripTheory::ExcitationSums StripTheory::excitation_solved_at(double wave_freque
     // The transom's wave force at x_A for STF's end terms (excitation).
     const SectionWaveForce f = wave_force(static_cast<std::size_t>(transom_));
     const cd phase = std::exp(-I * k * x_aft_ * cb);
-    node.with_transom = true;
-    node.transom << f.diffraction[section_mode::sway] * phase, f.diffraction[section_mode::heave] * phase,
+    sums.with_transom = true;
+    sums.transom << f.diffraction[section_mode::sway] * phase, f.diffraction[section_mode::heave] * phase,
         (f.diffraction[section_mode::roll] + zg * f.diffraction[section_mode::sway]) * phase;
   }
-  return node;
+  return sums;
 }
 
 }  // namespace seastrip
