@@ -1603,8 +1603,7 @@ SectionWaveForce CloseFitSolution::weighted_wave_force_at_speed(std::span<const 
   double froude_krylov_weight = 0.0;
   for (const WeightedSolution& n : stencil) {
     const auto* c = dynamic_cast<const CloseFitSolution*>(n.solution);
-    if (!c || c->section_ != section_ || !(c->depth_ == depth_ || (std::isinf(c->depth_) && std::isinf(depth_))) ||
-        c->rho_ != rho_ || c->g_ != g_)
+    if (!c || c->section_ != section_ || c->depth_ != depth_ || c->rho_ != rho_ || c->g_ != g_)
       return SectionSolution::weighted_wave_force_at_speed(stencil, heading_rad, wave_frequency);
     same.push_back(c);
     froude_krylov_weight += n.froude_krylov_weight;

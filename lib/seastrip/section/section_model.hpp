@@ -80,10 +80,6 @@ struct SectionWaveForce {
   }
 };
 
-// The solved problem of one section at one frequency: the radiation
-// coefficients, plus whatever the method keeps (e.g. radiation potentials on the
-// panels) to evaluate the wave force for any number of headings cheaply,
-// without solving again.
 class SectionSolution;
 
 // One solution of a stencil that interpolates between solutions of one section
@@ -95,6 +91,10 @@ struct WeightedSolution {
   double froude_krylov_weight = 0.0, diffraction_weight = 0.0;
 };
 
+// The solved problem of one section at one frequency: the radiation
+// coefficients, plus whatever the method keeps (e.g. radiation potentials on the
+// panels) to evaluate the wave force for any number of headings cheaply,
+// without solving again.
 class SectionSolution {
  public:
   virtual ~SectionSolution() = default;
