@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <string>
 #include <memory>
@@ -248,6 +249,64 @@ TEST_P(ForwardSpeed, PlannedFrequenciesGiveTheSameResults) {
       }
     EXPECT_EQ(planned->solved_frequency_count(), solved);
   }
+}
+
+TEST_P(ForwardSpeed, SpeedsPlannedTogetherShareTheGrid) {
+  // Head seas at Fn 0.2 and 0.3, omega 2-14 rad/s (the shipped Wigley I case).
+  // Planned one speed at a time, each speed's 61 encounter frequencies are
+  // fewer than its own stencils' nodes, and each is solved exactly. Planned
+  // together, the two speeds' stencils share most nodes, and the grid needs
+  // fewer solves in all than exact solves of both: both speeds go on the grid,
+  // and their RAOs stay within the grid's error of exact solves.
+  const Wigley w;
+  const auto model = make_section_model(GetParam());
+  const Matrix6d mass = rigid_body_mass_matrix(w.hydro.mass, {0.12, 0.75, 0.75});
+  std::vector<double> omegas;
+  for (int i = 0; i <= 60; ++i) omegas.push_back(2.0 + 0.2 * i);
+  const std::vector<double> speeds{1.085, 1.628};
+  auto encounter = [&](double omega, double U) { return omega + omega * omega / w.env.g * U; };
+  std::map<double, std::vector<double>> asked;
+  for (double U : speeds) {
+    asked[U] = omegas;
+    for (double omega : omegas) asked[U].push_back(encounter(omega, U));
+  }
+  auto make = [&](StripTheoryOptions o = {}) {
+    auto st = std::make_unique<StripTheory>(w.strips, *model, w.env, w.hydro.centre_of_gravity,
+                                            w.hydro.displacement_mass, o);
+    st->plan_frequencies(omegas, 0.0);
+    return st;
+  };
+  const auto apart = make(), together = make(), exact = make(exact_encounter());
+  for (double U : speeds) {
+    apart->plan_frequencies(asked.at(U), U);
+    EXPECT_TRUE(apart->solves_exactly_at(U)) << U;
+  }
+  together->plan_frequencies(asked);
+  for (double U : speeds) EXPECT_FALSE(together->solves_exactly_at(U)) << U;
+  const std::size_t solved = together->solved_frequency_count();
+  // Measured: 85 new solves against 122 (the grid's nodes are sparse at the
+  // high encounter frequencies, where a close-fit solve costs most).
+  EXPECT_LT(solved, apart->solved_frequency_count());
+  double worst = 0.0;
+  for (double U : speeds)
+    for (int j : {dof::surge, dof::heave, dof::pitch}) {
+      double largest = 0.0, error = 0.0;
+      for (double omega : omegas) {
+        const double we = encounter(omega, U);
+        auto motions = [&](const StripTheory& st) {
+          return solve_motions(we, mass, st.radiation(we, U), Matrix6d::Zero(), w.hydro.stiffness,
+                               st.excitation(omega, pi, U).total());
+        };
+        const Vector6cd xe = motions(*exact), xg = motions(*together);
+        largest = std::max(largest, std::abs(xe(j)));
+        error = std::max(error, std::abs(xg(j) - xe(j)));
+      }
+      worst = std::max(worst, error / largest);
+    }
+  EXPECT_EQ(together->solved_frequency_count(), solved);  // nothing solved on demand
+  // Measured: half-circle 4.6e-7, Lewis 1.6e-6, close-fit 9.0e-5 of each
+  // mode's largest; the bounds of GridRaosAgainstExactSolves.
+  EXPECT_LT(worst, std::string(GetParam()) == "closefit" ? 3e-4 : 1e-5);
 }
 
 TEST_P(ForwardSpeed, PlannedStencilsReachOneNodeAboveTheHighestFrequency) {

@@ -5,6 +5,7 @@
 #include <exception>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <map>
 #include <optional>
 
 #include "seastrip/core/dof.hpp"
@@ -198,21 +199,27 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
   out.motion = ResultGrid<Vector6cd>(shape);
   out.points = ResultGrid<std::vector<PointResponse>>(shape, std::vector<PointResponse>(in.points.size()));
   bool slow_encounter = false;
-  for (std::size_t s = 0; s < ns; ++s) {
-    const double U = in.speeds[s];
-    if (U != 0.0) {
-      // Every frequency of oscillation this speed will ask for, planned and
-      // solved at once (StripTheory::plan_frequencies).
-      std::vector<double> asked(in.omega.begin(), in.omega.end());
+  {
+    // Every frequency of oscillation the forward speeds will ask for, planned
+    // and solved at once (StripTheory::plan_frequencies): the speeds share the
+    // encounter-frequency grid's nodes.
+    std::map<double, std::vector<double>> asked;
+    for (double U : in.speeds) {
+      if (U == 0.0) continue;
+      std::vector<double>& at = asked[U];
+      at.assign(in.omega.begin(), in.omega.end());
       for (std::size_t w = 0; w < nw; ++w)
         for (std::size_t b = 0; b < nb; ++b)
-          asked.push_back(in.omega[w] - wavenumber(in.omega[w], in.environment) * U * std::cos(in.headings[b]));
-      try {
-        strips.plan_frequencies(asked, U);
-      } catch (const Error& e) {
-        throw Error(fmt::format("at the encounter frequencies of speed {:g} m/s: {}", U, e.what()));
-      }
+          at.push_back(in.omega[w] - wavenumber(in.omega[w], in.environment) * U * std::cos(in.headings[b]));
     }
+    if (!asked.empty()) try {
+        strips.plan_frequencies(asked);
+      } catch (const Error& e) {
+        throw Error(fmt::format("at the encounter frequencies of the forward speeds: {}", e.what()));
+      }
+  }
+  for (std::size_t s = 0; s < ns; ++s) {
+    const double U = in.speeds[s];
     for (std::size_t w = 0; w < nw; ++w) try {
         out.radiation[s][w] = U == 0.0 ? grid[w] : strips.radiation(in.omega[w], U);
       } catch (const Error& e) {

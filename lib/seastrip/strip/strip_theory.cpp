@@ -505,46 +505,92 @@ void StripTheory::solve_frequencies(const std::vector<double>& frequencies) cons
 }
 
 void StripTheory::plan_frequencies(const std::vector<double>& frequencies, double speed) const {
-  std::vector<double> exact, grid;
-  if (speed == 0.0) {
-    for (double w : frequencies) exact.push_back(std::abs(w));
-    solve_frequencies(exact);
-    return;
+  plan_frequencies(std::map<double, std::vector<double>>{{speed, frequencies}});
+}
+
+void StripTheory::plan_frequencies(const std::map<double, std::vector<double>>& frequencies_by_speed) const {
+  // Per forward speed, the two ways of serving it: each frequency solved
+  // exactly, or the grid nodes its stencils use.
+  struct Ways {
+    double speed = 0.0;
+    std::vector<double> exact, grid;
+  };
+  std::vector<Ways> speeds;
+  std::vector<double> zero_speed;
+  for (const auto& [speed, frequencies] : frequencies_by_speed) {
+    if (speed == 0.0) {
+      for (double w : frequencies) zero_speed.push_back(std::abs(w));
+      continue;
+    }
+    Ways ways{speed, {}, {}};
+    double highest = 0.0;
+    for (double we : frequencies) highest = std::max(highest, solve_frequency(we));
+    // The speed's stencils reach no further than the first node at or above
+    // its highest encounter frequency: a centred stencil there would solve the
+    // sections at two nodes above every frequency asked, which with the grid's
+    // wide steps at high omega_e can lie beyond what a method can solve (the
+    // half-circle's K B/2 = 200). The stencils of the top interval lean down.
+    {
+      const std::size_t n = grid_.size();
+      const std::size_t top = static_cast<std::size_t>(std::lower_bound(grid_.begin(), grid_.end(), highest) - grid_.begin());
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (top < n) last_node_[speed] = std::max<std::size_t>(top, 3);
+      else last_node_.erase(speed);
+    }
+    std::set<double> exact_set, grid_set;
+    for (double we : frequencies) {
+      const double w = solve_frequency(we);
+      if (exact_set.insert(w).second) ways.exact.push_back(w);
+      const Stencil st = encounter_stencil(w, speed, false);
+      for (int a = 0; a < st.count; ++a)
+        if (grid_set.insert(st.node[static_cast<std::size_t>(a)]).second) ways.grid.push_back(st.node[static_cast<std::size_t>(a)]);
+    }
+    speeds.push_back(std::move(ways));
   }
-  std::set<double> exact_set, grid_set;
-  double highest = 0.0;
-  for (double we : frequencies) highest = std::max(highest, solve_frequency(we));
-  // The speed's stencils reach no further than the first node at or above its
-  // highest encounter frequency: a centred stencil there would solve the
-  // sections at two nodes above every frequency asked, which with the grid's
-  // wide steps at high omega_e can lie beyond what a method can solve (the
-  // half-circle's K B/2 = 200). The stencils of the top interval lean down.
-  {
-    const std::size_t n = grid_.size();
-    const std::size_t top = static_cast<std::size_t>(std::lower_bound(grid_.begin(), grid_.end(), highest) - grid_.begin());
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (top < n) last_node_[speed] = std::max<std::size_t>(top, 3);
-    else last_node_.erase(speed);
-  }
-  for (double we : frequencies) {
-    const double w = solve_frequency(we);
-    if (exact_set.insert(w).second) exact.push_back(w);
-    const Stencil st = encounter_stencil(w, speed, false);
-    for (int a = 0; a < st.count; ++a)
-      if (grid_set.insert(st.node[static_cast<std::size_t>(a)]).second) grid.push_back(st.node[static_cast<std::size_t>(a)]);
-  }
-  // New solves either way (frequencies already cached cost nothing).
+  // Which speeds to solve exactly: the choice that needs the fewest new solves
+  // over all the speeds together, since the speeds served on the grid share its
+  // nodes. Decided one speed at a time that would choose the grid for a speed
+  // whose exact solves are fewer than its own stencils' nodes even where the
+  // next speeds need those nodes anyway (head seas at several speeds: each
+  // speed's 61 frequencies against some 70 nodes, which the other speeds'
+  // stencils mostly share). A local search from all speeds on the grid: a
+  // speed moves to exact solves where that needs no more solves in all (ties
+  // go to exact solves, free of the grid's interpolation error), until none
+  // moves. With one speed this is the comparison of its two ways.
+  std::vector<bool> exact(speeds.size(), false);
+  auto union_of = [&](const std::vector<bool>& choice) {
+    std::vector<double> all = zero_speed;
+    std::set<double> seen(all.begin(), all.end());
+    for (std::size_t s = 0; s < speeds.size(); ++s)
+      for (double w : choice[s] ? speeds[s].exact : speeds[s].grid)
+        if (seen.insert(w).second) all.push_back(w);
+    return all;
+  };
   auto fresh = [&](const std::vector<double>& ws) {
     std::lock_guard<std::mutex> lock(mutex_);
     return static_cast<std::size_t>(std::count_if(ws.begin(), ws.end(), [&](double w) { return !cache_.contains(w); }));
   };
-  const bool solve_exactly = fresh(exact) <= fresh(grid);
+  std::size_t cost = fresh(union_of(exact));
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (std::size_t s = 0; s < speeds.size(); ++s) {
+      if (exact[s]) continue;
+      std::vector<bool> trial = exact;
+      trial[s] = true;
+      if (const std::size_t c = fresh(union_of(trial)); c <= cost) {
+        exact = std::move(trial), cost = c, moved = true;
+      }
+    }
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (solve_exactly) exact_speeds_.insert(speed);
-    else exact_speeds_.erase(speed);
+    for (std::size_t s = 0; s < speeds.size(); ++s) {
+      if (exact[s]) exact_speeds_.insert(speeds[s].speed);
+      else exact_speeds_.erase(speeds[s].speed);
+    }
   }
-  solve_frequencies(solve_exactly ? exact : grid);
+  // New solves either way (frequencies already cached cost nothing).
+  solve_frequencies(union_of(exact));
 }
 
 bool StripTheory::solves_exactly_at(double speed) const {

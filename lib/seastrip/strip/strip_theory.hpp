@@ -201,6 +201,12 @@ class StripTheory {
   // nodes), exactly, which is also free of the grid's interpolation error.
   // Speeds not planned are served on the grid.
   void plan_frequencies(const std::vector<double>& frequencies, double speed) const;
+  // The same for several speeds at once (a run's frequencies of oscillation by
+  // speed), in one batch. The choice between the grid and exact solves is made
+  // for the speeds together: speeds on the grid share its nodes, so several
+  // speeds in head seas, each with fewer frequencies than its own stencils'
+  // nodes, can still need fewer solves on the grid than exactly.
+  void plan_frequencies(const std::map<double, std::vector<double>>& frequencies_by_speed) const;
   // Whether plan_frequencies chose exact solves for this speed.
   bool solves_exactly_at(double speed) const;
 
