@@ -270,10 +270,14 @@ TEST_P(ForwardSpeed, SpeedsPlannedTogetherShareTheGrid) {
     asked[U] = omegas;
     for (double omega : omegas) asked[U].push_back(encounter(omega, U));
   }
+  // The wave frequencies solved first, as a run solves them at zero speed,
+  // but on demand rather than planned, so that they do not join the grid's
+  // nodes (GridTakesThePlannedZeroSpeedFrequencies), which would let either
+  // plan serve the speeds on the grid.
   auto make = [&](StripTheoryOptions o = {}) {
     auto st = std::make_unique<StripTheory>(w.strips, *model, w.env, w.hydro.centre_of_gravity,
                                             w.hydro.displacement_mass, o);
-    st->plan_frequencies(omegas, 0.0);
+    for (double omega : omegas) st->radiation(omega, 0.0);
     return st;
   };
   const auto apart = make(), together = make(), exact = make(exact_encounter());
@@ -307,6 +311,75 @@ TEST_P(ForwardSpeed, SpeedsPlannedTogetherShareTheGrid) {
   // Measured: half-circle 4.6e-7, Lewis 1.6e-6, close-fit 9.0e-5 of each
   // mode's largest; the bounds of GridRaosAgainstExactSolves.
   EXPECT_LT(worst, std::string(GetParam()) == "closefit" ? 3e-4 : 1e-5);
+}
+
+TEST_P(ForwardSpeed, GridTakesThePlannedZeroSpeedFrequencies) {
+  // The wave frequencies planned at zero speed (solved anyway) become grid
+  // nodes where they fall within its steps: a forward speed on the grid then
+  // needs fewer new solves, its stencils use some of those frequencies, and
+  // its RAOs stay within the grid's error of exact solves. Once a forward
+  // speed has used the grid, a later zero-speed plan leaves it as it is.
+  const Wigley w;
+  const auto model = make_section_model(GetParam());
+  const double U = 1.628;
+  const Matrix6d mass = rigid_body_mass_matrix(w.hydro.mass, {0.12, 0.75, 0.75});
+  std::vector<double> omegas, headings, asked;
+  for (int i = 0; i <= 50; ++i) omegas.push_back(2.0 + 0.2 * i);
+  for (int b = 0; b <= 6; ++b) headings.push_back(b * pi / 6.0);
+  auto encounter = [&](double omega, double beta) { return omega - omega * omega / w.env.g * U * std::cos(beta); };
+  asked = omegas;
+  for (double omega : omegas)
+    for (double beta : headings) asked.push_back(encounter(omega, beta));
+  auto make = [&](bool plan_zero_speed, StripTheoryOptions o = {}) {
+    auto st = std::make_unique<StripTheory>(w.strips, *model, w.env, w.hydro.centre_of_gravity,
+                                            w.hydro.displacement_mass, o);
+    if (plan_zero_speed) st->plan_frequencies(omegas, 0.0);
+    else for (double omega : omegas) st->radiation(omega, 0.0);  // solved, not planned: not grid nodes
+    st->plan_frequencies(asked, U);
+    return st;
+  };
+  const auto plain = make(false), planned = make(true), exact = make(true, exact_encounter());
+  ASSERT_FALSE(plain->solves_exactly_at(U));
+  ASSERT_FALSE(planned->solves_exactly_at(U));
+  // Measured: 135 against 160 frequencies solved (51 of them the zero-speed
+  // ones); the queries' stencils use those 51 at 408 of their nodes.
+  EXPECT_LT(planned->solved_frequency_count(), plain->solved_frequency_count());
+  const std::set<double> zero_speed(omegas.begin(), omegas.end());
+  std::size_t on_zero_speed_nodes = 0;
+  double worst = 0.0;
+  std::array<double, 6> largest{}, error{};
+  for (double omega : omegas)
+    for (double beta : headings) {
+      const double we = encounter(omega, beta);
+      const StripTheory::SectionSolutionsAt at = planned->section_solutions(we, U);
+      for (int a = 0; a < at.count; ++a) on_zero_speed_nodes += zero_speed.contains(at.frequency[static_cast<std::size_t>(a)]);
+      auto motions = [&](const StripTheory& st) {
+        return solve_motions(we, mass, st.radiation(we, U), Matrix6d::Zero(), w.hydro.stiffness,
+                             st.excitation(omega, beta, U).total());
+      };
+      const Vector6cd xe = motions(*exact), xg = motions(*planned);
+      for (int j = 0; j < 6; ++j) {
+        largest[static_cast<std::size_t>(j)] = std::max(largest[static_cast<std::size_t>(j)], std::abs(xe(j)));
+        error[static_cast<std::size_t>(j)] = std::max(error[static_cast<std::size_t>(j)], std::abs(xg(j) - xe(j)));
+      }
+    }
+  for (std::size_t j = 0; j < 6; ++j)
+    if (largest[j] > 0.0) worst = std::max(worst, error[j] / largest[j]);
+  EXPECT_GT(on_zero_speed_nodes, 0u);
+  // Measured: half-circle 6.4e-7, Lewis 4.2e-6, close-fit 2.0e-4 of each
+  // mode's largest (1.2e-6, 4.2e-6, 1.1e-4 on the law's nodes alone: close-fit's
+  // error follows its frequency-adapted panel count's jumps, wherever the nodes
+  // fall; it was 1.7e-4 to 2.0e-4 whether a solved frequency may join the grid
+  // half a step or only a whole step from the node before); the bounds of
+  // GridRaosAgainstExactSolves.
+  EXPECT_LT(worst, std::string(GetParam()) == "closefit" ? 3e-4 : 1e-5);
+  // The grid stays as the first forward-speed use found it.
+  const double we = encounter(7.7, 2.0 * pi / 3.0);
+  const RadiationMatrices before = planned->radiation(we, U);
+  planned->plan_frequencies({3.05, 3.1, 7.65, 7.75}, 0.0);
+  const RadiationMatrices after = planned->radiation(we, U);
+  EXPECT_EQ(before.added_mass, after.added_mass);
+  EXPECT_EQ(before.damping, after.damping);
 }
 
 TEST_P(ForwardSpeed, PlannedStencilsReachOneNodeAboveTheHighestFrequency) {

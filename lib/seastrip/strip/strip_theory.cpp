@@ -298,7 +298,20 @@ struct EncounterGrid {
 // largest with half-circle sections (smooth coefficients) and by 3e-5 with
 // close-fit, whose panels are adapted to the frequency: the panel count's
 // jumps between nodes, not the step, set most of that error.
-EncounterGrid encounter_grid(double floor, double step, const Section& largest, double g) {
+//
+// `solved`: frequencies whose sections a run solves anyway (its zero-speed
+// wave frequencies, ascending). They become nodes, each at least half a step
+// from the node before it (those closer are passed over, so that no two nodes
+// crowd and the Lagrange weights stay those of a near-uniform stencil), and
+// the gap up to the next is filled with the law's nodes from its lower end,
+// their ln-spacing shrunk so that the last step lands on it: of the m law
+// steps that reach past it, m - 1 new nodes, steps between about half the
+// law's and the law's own. A solved frequency costs no new solve, and every
+// step stays within the law's. With none, the law's nodes alone. The S-175 at
+// 20 kn then uses 139 nodes, all 36 of its wave frequencies among them: 103
+// new solves instead of 113.
+EncounterGrid encounter_grid(double floor, double step, const Section& largest, double g,
+                             std::span<const double> solved = {}) {
   EncounterGrid grid;
   if (!(step > 0.0)) return grid;
   double d = std::min(largest.draft, 0.5 * largest.waterline_breadth);
@@ -308,13 +321,35 @@ EncounterGrid encounter_grid(double floor, double step, const Section& largest, 
   const double wl = 0.3 * scale, wc = 0.5 * scale;
   const double max_growth_above = 15.0, max_growth_below = 20.0;
   const double h0 = std::log1p(step);
+  auto law = [&](double w) {  // h(omega)
+    return h0 * std::max(std::min(max_growth_above, std::max(1.0, w / wc)),
+                         std::min(max_growth_below, std::pow(wl / w, 1.25)));
+  };
   // Up to 10^4 sqrt(g/d), K d = 10^8; queries beyond are solved exactly.
   const double top = 1e4 * scale;
-  double x = std::log(floor);
-  for (double w = floor; w <= top; w = std::exp(x)) {
+  double x = std::log(floor), w = floor;
+  std::size_t f = 0;  // the next solved frequency
+  while (w <= top) {
     grid.nodes.push_back(w);
-    x += h0 * std::max(std::min(max_growth_above, std::max(1.0, w / wc)),
-                       std::min(max_growth_below, std::pow(wl / w, 1.25)));
+    const double h = law(w);
+    while (f < solved.size() && !(std::log(solved[f]) >= x + 0.5 * h)) ++f;
+    if (f == solved.size() || solved[f] > top) {
+      x += h;
+      w = std::exp(x);
+      continue;
+    }
+    const double xb = std::log(solved[f]);
+    if (xb > x + h) {
+      std::vector<double> law_nodes;  // ln omega of the law's nodes from x until one reaches xb
+      double xm = x;
+      do law_nodes.push_back(xm += law(std::exp(xm)));
+      while (xm < xb);
+      const double shrink = (xb - x) / (xm - x);
+      law_nodes.pop_back();  // the one at or past xb, which xb replaces
+      for (double xn : law_nodes) grid.nodes.push_back(std::exp(x + (xn - x) * shrink));
+    }
+    x = xb;
+    w = solved[f++];
   }
   grid.high_frequency = scale;
   return grid;
@@ -391,7 +426,13 @@ StripTheory::StripTheory(std::vector<Strip> strips, const SectionModel& model, E
   const Strip& largest = *std::max_element(strips_.begin(), strips_.end(), [](const Strip& a, const Strip& b) {
     return a.section.area < b.section.area;
   });
-  const EncounterGrid grid = encounter_grid(solve_frequency(0.0), options_.encounter_frequency_step, largest.section, env_.g);
+  largest_strip_ = static_cast<std::size_t>(&largest - strips_.data());
+  set_encounter_grid({});
+}
+
+void StripTheory::set_encounter_grid(std::span<const double> solved) const {
+  const EncounterGrid grid = encounter_grid(solve_frequency(0.0), options_.encounter_frequency_step,
+                                            strips_[largest_strip_].section, env_.g, solved);
   grid_ = grid.nodes;
   grid_high_frequency_ = grid.high_frequency;
   grid_log_.resize(grid_.size());
@@ -520,6 +561,15 @@ void StripTheory::plan_frequencies(const std::map<double, std::vector<double>>& 
   for (const auto& [speed, frequencies] : frequencies_by_speed) {
     if (speed == 0.0) {
       for (double w : frequencies) zero_speed.push_back(std::abs(w));
+      // Until a forward speed has used the grid, the zero-speed frequencies
+      // planned become its nodes where they fall within its steps
+      // (encounter_grid): solved anyway, they serve the forward speeds too.
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!grid_in_use_) {
+        std::vector<double> solved = zero_speed;
+        std::sort(solved.begin(), solved.end());
+        set_encounter_grid(solved);
+      }
       continue;
     }
     Ways ways{speed, {}, {}};
@@ -649,9 +699,11 @@ StripTheory::Stencil StripTheory::encounter_stencil(double w, std::size_t last) 
 }
 
 StripTheory::Stencil StripTheory::encounter_stencil(double w, double speed, bool planned) const {
-  std::size_t last = grid_.size();
+  std::size_t last = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    grid_in_use_ = true;  // the grid stays as it is from here on (plan_frequencies)
+    last = grid_.size();
     if (planned && exact_speeds_.contains(speed)) return Stencil{1, {w, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}};
     if (const auto it = last_node_.find(speed); it != last_node_.end()) last = it->second;
   }

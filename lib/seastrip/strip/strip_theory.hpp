@@ -201,6 +201,11 @@ class StripTheory {
   // nodes), exactly, which is also free of the grid's interpolation error.
   // Speeds not planned are served on the grid.
   void plan_frequencies(const std::vector<double>& frequencies, double speed) const;
+  // The frequencies planned at zero speed also become nodes of the grid where
+  // they fall within its steps (between half a step and a step apart), until
+  // the grid is first used at a forward speed: a run's wave frequencies,
+  // solved at zero speed anyway, then serve its forward speeds too.
+  //
   // The same for several speeds at once (a run's frequencies of oscillation by
   // speed), in one batch. The choice between the grid and exact solves is made
   // for the speeds together: speeds on the grid share its nodes, so several
@@ -299,10 +304,18 @@ class StripTheory {
   // a prismatic body (a barge's parallel middle body) is solved once per frequency.
   std::vector<std::size_t> same_section_as_;
   // The encounter-frequency grid's nodes omega_j (ascending; empty with no
-  // step) and their logarithms, where the stencils interpolate.
-  std::vector<double> grid_, grid_log_;
+  // step) and their logarithms, where the stencils interpolate. Set by the
+  // constructor, and again by a zero-speed plan_frequencies until a stencil
+  // has been taken (grid_in_use_), with the planned frequencies among its
+  // nodes; fixed from then on.
+  mutable std::vector<double> grid_, grid_log_;
   // Stencils with all their nodes at or above this interpolate in 1/omega^2.
-  double grid_high_frequency_ = std::numeric_limits<double>::infinity();
+  mutable double grid_high_frequency_ = std::numeric_limits<double>::infinity();
+  mutable bool grid_in_use_ = false;
+  std::size_t largest_strip_ = 0;  // the strip of the largest section, which scales the grid
+  // The grid of the options' step, with `solved` (ascending) as nodes where
+  // they fall within its steps (encounter_grid in strip_theory.cpp).
+  void set_encounter_grid(std::span<const double> solved) const;
   mutable std::mutex mutex_;
   mutable std::map<double, std::unique_ptr<SectionSet>> cache_;
   mutable std::set<double> exact_speeds_;  // speeds plan_frequencies chose exact solves for
