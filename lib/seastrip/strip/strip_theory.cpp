@@ -558,20 +558,22 @@ void StripTheory::plan_frequencies(const std::map<double, std::vector<double>>& 
   };
   std::vector<Ways> speeds;
   std::vector<double> zero_speed;
-  for (const auto& [speed, frequencies] : frequencies_by_speed) {
-    if (speed == 0.0) {
-      for (double w : frequencies) zero_speed.push_back(std::abs(w));
-      // Until a forward speed has used the grid, the zero-speed frequencies
-      // planned become its nodes where they fall within its steps
-      // (encounter_grid): solved anyway, they serve the forward speeds too.
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (!grid_in_use_) {
-        std::vector<double> solved = zero_speed;
-        std::sort(solved.begin(), solved.end());
-        set_encounter_grid(solved);
-      }
-      continue;
+  // Zero speed first, since its frequencies can change the grid the forward
+  // speeds' stencils are taken on: until a forward speed has used the grid,
+  // every frequency planned at zero speed so far becomes a node where it falls
+  // within the grid's steps (encounter_grid); solved anyway, they serve the
+  // forward speeds too.
+  if (const auto it = frequencies_by_speed.find(0.0); it != frequencies_by_speed.end()) {
+    for (double w : it->second) zero_speed.push_back(std::abs(w));
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!grid_in_use_) {
+      zero_speed_planned_.insert(zero_speed.begin(), zero_speed.end());
+      const std::vector<double> solved(zero_speed_planned_.begin(), zero_speed_planned_.end());
+      set_encounter_grid(solved);
     }
+  }
+  for (const auto& [speed, frequencies] : frequencies_by_speed) {
+    if (speed == 0.0) continue;
     Ways ways{speed, {}, {}};
     double highest = 0.0;
     for (double we : frequencies) highest = std::max(highest, solve_frequency(we));
@@ -599,13 +601,13 @@ void StripTheory::plan_frequencies(const std::map<double, std::vector<double>>& 
   }
   // Which speeds to solve exactly: the choice that needs the fewest new solves
   // over all the speeds together, since the speeds served on the grid share its
-  // nodes. Decided one speed at a time that would choose the grid for a speed
-  // whose exact solves are fewer than its own stencils' nodes even where the
-  // next speeds need those nodes anyway (head seas at several speeds: each
-  // speed's 61 frequencies against some 70 nodes, which the other speeds'
-  // stencils mostly share). A local search from all speeds on the grid: a
-  // speed moves to exact solves where that needs no more solves in all (ties
-  // go to exact solves, free of the grid's interpolation error), until none
+  // nodes. Decided one speed at a time, a speed whose exact solves are fewer
+  // than its own stencils' nodes would be solved exactly even where the other
+  // speeds' stencils need most of those nodes anyway (head seas at several
+  // speeds: each speed's 61 encounter frequencies against some 70 nodes, which
+  // the speeds share). A local search from all speeds on the grid: a speed
+  // moves to exact solves where that needs no more new solves in all (ties go
+  // to exact solves, free of the grid's interpolation error), until none
   // moves. With one speed this is the comparison of its two ways.
   std::vector<bool> exact(speeds.size(), false);
   auto union_of = [&](const std::vector<bool>& choice) {

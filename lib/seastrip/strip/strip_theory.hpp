@@ -201,10 +201,11 @@ class StripTheory {
   // nodes), exactly, which is also free of the grid's interpolation error.
   // Speeds not planned are served on the grid.
   void plan_frequencies(const std::vector<double>& frequencies, double speed) const;
-  // The frequencies planned at zero speed also become nodes of the grid where
-  // they fall within its steps (between half a step and a step apart), until
-  // the grid is first used at a forward speed: a run's wave frequencies,
-  // solved at zero speed anyway, then serve its forward speeds too.
+  // The frequencies planned at zero speed (by this call and the ones before)
+  // also become nodes of the grid where they fall within its steps (between
+  // half a step and a step apart), until the grid is first used at a forward
+  // speed: a run's wave frequencies, solved at zero speed anyway, then serve
+  // its forward speeds too.
   //
   // The same for several speeds at once (a run's frequencies of oscillation by
   // speed), in one batch. The choice between the grid and exact solves is made
@@ -312,6 +313,7 @@ class StripTheory {
   // Stencils with all their nodes at or above this interpolate in 1/omega^2.
   mutable double grid_high_frequency_ = std::numeric_limits<double>::infinity();
   mutable bool grid_in_use_ = false;
+  mutable std::set<double> zero_speed_planned_;  // the frequencies plan_frequencies solved at zero speed
   std::size_t largest_strip_ = 0;  // the strip of the largest section, which scales the grid
   // The grid of the options' step, with `solved` (ascending) as nodes where
   // they fall within its steps (encounter_grid in strip_theory.cpp).
