@@ -48,6 +48,50 @@ StripTheoryOptions exact_encounter() {
   return o;
 }
 
+// The waves of the grid-accuracy tests: Wigley I at Fn 0.3 (U = 1.628 m/s),
+// omega 2-12 rad/s from 7 headings (0-180 deg), where the grid's step grows
+// away from K d ~ 0.1-0.25 (strip_theory.cpp, encounter_grid).
+struct SevenHeadings {
+  static constexpr double speed = 1.628;
+  std::vector<double> omegas, headings;
+  std::vector<std::pair<double, double>> waves;  // (omega, beta), omega-major
+  std::vector<double> encounter;                 // omega_e of each wave
+  explicit SevenHeadings(const Environment& env) {
+    for (double omega = 2.0; omega <= 12.0; omega += 0.2) omegas.push_back(omega);
+    for (int b = 0; b <= 6; ++b) headings.push_back(b * pi / 6.0);
+    for (double omega : omegas)
+      for (double beta : headings) {
+        waves.emplace_back(omega, beta);
+        encounter.push_back(omega - omega * omega / env.g * speed * std::cos(beta));
+      }
+  }
+  // The RAOs of these waves at the speed, each omega_e as `st` serves it.
+  std::vector<Vector6cd> raos(const StripTheory& st, const Wigley& w) const {
+    const Matrix6d mass = rigid_body_mass_matrix(w.hydro.mass, {0.12, 0.75, 0.75});
+    std::vector<Vector6cd> x;
+    for (std::size_t q = 0; q < waves.size(); ++q)
+      x.push_back(solve_motions(encounter[q], mass, st.radiation(encounter[q], speed), Matrix6d::Zero(),
+                                w.hydro.stiffness, st.excitation(waves[q].first, waves[q].second, speed).total()));
+    return x;
+  }
+};
+
+// The largest complex difference of x from the reference relative to the
+// mode's largest reference amplitude, over the six modes (those without
+// excitation skipped).
+double worst_relative_difference(const std::vector<Vector6cd>& x, const std::vector<Vector6cd>& reference) {
+  double worst = 0.0;
+  for (int j = 0; j < 6; ++j) {
+    double largest = 0.0, error = 0.0;
+    for (std::size_t q = 0; q < reference.size(); ++q) {
+      largest = std::max(largest, std::abs(reference[q](j)));
+      error = std::max(error, std::abs(x[q](j) - reference[q](j)));
+    }
+    if (largest > 0.0) worst = std::max(worst, error / largest);
+  }
+  return worst;
+}
+
 class ForwardSpeed : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ForwardSpeed, BeamSeasSeeNoEncounterShift) {
@@ -139,49 +183,25 @@ TEST_P(ForwardSpeed, EncounterGridInterpolation) {
 
 TEST_P(ForwardSpeed, GridRaosAgainstExactSolves) {
   // What the grid's interpolation adds to a run's answer: RAOs of a planned
-  // run at Fn 0.3 over 7 headings (0-180 deg) and omega 2-12 rad/s, where the
-  // grid's step grows away from K d ~ 0.1-0.25 (strip_theory.cpp,
-  // encounter_grid), against a run with every omega_e solved exactly. Error:
-  // the largest complex difference relative to the mode's largest amplitude,
-  // over the modes the waves excite (surge, heave and pitch have no beam-sea
-  // zero; sway, roll and yaw, zero in head and following seas, included).
-  // The grid must also take fewer solves than the exact run.
+  // run (SevenHeadings) against a run with every omega_e solved exactly.
+  // Error: the largest complex difference relative to the mode's largest
+  // amplitude, over the modes the waves excite (surge, heave and pitch have
+  // no beam-sea zero; sway, roll and yaw, zero in head and following seas,
+  // included). The grid must also take fewer solves than the exact run.
   const Wigley w;
   const auto model = make_section_model(GetParam());
-  const double U = 1.628;
-  const Matrix6d mass = rigid_body_mass_matrix(w.hydro.mass, {0.12, 0.75, 0.75});
-  std::vector<double> omegas, headings, asked;
-  for (double omega = 2.0; omega <= 12.0; omega += 0.2) omegas.push_back(omega);
-  for (int b = 0; b <= 6; ++b) headings.push_back(b * pi / 6.0);
-  auto encounter = [&](double omega, double beta) { return omega - omega * omega / w.env.g * U * std::cos(beta); };
-  for (double omega : omegas)
-    for (double beta : headings) asked.push_back(encounter(omega, beta));
-  auto raos = [&](const StripTheory& st) {
-    st.plan_frequencies(asked, U);
-    std::vector<Vector6cd> x;
-    for (double omega : omegas)
-      for (double beta : headings) {
-        const double we = encounter(omega, beta);
-        x.push_back(solve_motions(we, mass, st.radiation(we, U), Matrix6d::Zero(), w.hydro.stiffness,
-                                  st.excitation(omega, beta, U).total()));
-      }
-    return x;
-  };
+  const SevenHeadings run(w.env);
+  const double U = SevenHeadings::speed;
   const StripTheory exact(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass,
                           exact_encounter());
   const StripTheory grid(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass);
-  const std::vector<Vector6cd> xe = raos(exact), xg = raos(grid);
+  exact.plan_frequencies(run.encounter, U);
+  const std::vector<Vector6cd> xe = run.raos(exact, w);
+  grid.plan_frequencies(run.encounter, U);
+  const std::vector<Vector6cd> xg = run.raos(grid, w);
   EXPECT_FALSE(grid.solves_exactly_at(U));
   EXPECT_LT(grid.solved_frequency_count(), exact.solved_frequency_count());
-  double worst = 0.0;
-  for (int j = 0; j < 6; ++j) {
-    double largest = 0.0, error = 0.0;
-    for (std::size_t q = 0; q < xe.size(); ++q) {
-      largest = std::max(largest, std::abs(xe[q](j)));
-      error = std::max(error, std::abs(xg[q](j) - xe[q](j)));
-    }
-    if (largest > 0.0) worst = std::max(worst, error / largest);
-  }
+  const double worst = worst_relative_difference(xg, xe);
   // Measured (109 grid solves against 349 exact; 157 with the square-root
   // law in ln omega before): half-circle 1.1e-6, Lewis 4.2e-6 (1.5e-6, 3.6e-6
   // before), the grid's own interpolation error; close-fit 1.07e-4 (1.0e-4),
@@ -317,24 +337,20 @@ TEST_P(ForwardSpeed, GridTakesThePlannedZeroSpeedFrequencies) {
   // The wave frequencies planned at zero speed (solved anyway) become grid
   // nodes where they fall within its steps: a forward speed on the grid then
   // needs fewer new solves, its stencils use some of those frequencies, and
-  // its RAOs stay within the grid's error of exact solves. Once a forward
-  // speed has used the grid, a later zero-speed plan leaves it as it is.
+  // its RAOs (SevenHeadings) stay within the grid's error of exact solves.
+  // Once a forward speed has used the grid, a later zero-speed plan leaves it
+  // as it is.
   const Wigley w;
   const auto model = make_section_model(GetParam());
-  const double U = 1.628;
-  const Matrix6d mass = rigid_body_mass_matrix(w.hydro.mass, {0.12, 0.75, 0.75});
-  std::vector<double> omegas, headings, asked;
-  for (int i = 0; i <= 50; ++i) omegas.push_back(2.0 + 0.2 * i);
-  for (int b = 0; b <= 6; ++b) headings.push_back(b * pi / 6.0);
-  auto encounter = [&](double omega, double beta) { return omega - omega * omega / w.env.g * U * std::cos(beta); };
-  asked = omegas;
-  for (double omega : omegas)
-    for (double beta : headings) asked.push_back(encounter(omega, beta));
+  const SevenHeadings run(w.env);
+  const double U = SevenHeadings::speed;
+  std::vector<double> asked = run.omegas;  // the radiation tables at omega, then the omega_e
+  asked.insert(asked.end(), run.encounter.begin(), run.encounter.end());
   auto make = [&](bool plan_zero_speed, StripTheoryOptions o = {}) {
     auto st = std::make_unique<StripTheory>(w.strips, *model, w.env, w.hydro.centre_of_gravity,
                                             w.hydro.displacement_mass, o);
-    if (plan_zero_speed) st->plan_frequencies(omegas, 0.0);
-    else for (double omega : omegas) st->radiation(omega, 0.0);  // solved, not planned: not grid nodes
+    if (plan_zero_speed) st->plan_frequencies(run.omegas, 0.0);
+    else for (double omega : run.omegas) st->radiation(omega, 0.0);  // solved, not planned: not grid nodes
     st->plan_frequencies(asked, U);
     return st;
   };
@@ -344,27 +360,13 @@ TEST_P(ForwardSpeed, GridTakesThePlannedZeroSpeedFrequencies) {
   // Measured: 135 against 160 frequencies solved (51 of them the zero-speed
   // ones); the queries' stencils use those 51 at 408 of their nodes.
   EXPECT_LT(planned->solved_frequency_count(), plain->solved_frequency_count());
-  const std::set<double> zero_speed(omegas.begin(), omegas.end());
+  const std::set<double> zero_speed(run.omegas.begin(), run.omegas.end());
   std::size_t on_zero_speed_nodes = 0;
-  double worst = 0.0;
-  std::array<double, 6> largest{}, error{};
-  for (double omega : omegas)
-    for (double beta : headings) {
-      const double we = encounter(omega, beta);
-      const StripTheory::SectionSolutionsAt at = planned->section_solutions(we, U);
-      for (int a = 0; a < at.count; ++a) on_zero_speed_nodes += zero_speed.contains(at.frequency[static_cast<std::size_t>(a)]);
-      auto motions = [&](const StripTheory& st) {
-        return solve_motions(we, mass, st.radiation(we, U), Matrix6d::Zero(), w.hydro.stiffness,
-                             st.excitation(omega, beta, U).total());
-      };
-      const Vector6cd xe = motions(*exact), xg = motions(*planned);
-      for (int j = 0; j < 6; ++j) {
-        largest[static_cast<std::size_t>(j)] = std::max(largest[static_cast<std::size_t>(j)], std::abs(xe(j)));
-        error[static_cast<std::size_t>(j)] = std::max(error[static_cast<std::size_t>(j)], std::abs(xg(j) - xe(j)));
-      }
-    }
-  for (std::size_t j = 0; j < 6; ++j)
-    if (largest[j] > 0.0) worst = std::max(worst, error[j] / largest[j]);
+  for (double we : run.encounter) {
+    const StripTheory::SectionSolutionsAt at = planned->section_solutions(we, U);
+    for (int a = 0; a < at.count; ++a) on_zero_speed_nodes += zero_speed.contains(at.frequency[static_cast<std::size_t>(a)]);
+  }
+  const double worst = worst_relative_difference(run.raos(*planned, w), run.raos(*exact, w));
   EXPECT_GT(on_zero_speed_nodes, 0u);
   // Measured: half-circle 6.4e-7, Lewis 4.2e-6, close-fit 2.0e-4 of each
   // mode's largest (1.2e-6, 4.2e-6, 1.1e-4 on the law's nodes alone: close-fit's
@@ -374,7 +376,7 @@ TEST_P(ForwardSpeed, GridTakesThePlannedZeroSpeedFrequencies) {
   // GridRaosAgainstExactSolves.
   EXPECT_LT(worst, std::string(GetParam()) == "closefit" ? 3e-4 : 1e-5);
   // The grid stays as the first forward-speed use found it.
-  const double we = encounter(7.7, 2.0 * pi / 3.0);
+  const double we = 7.7 - 7.7 * 7.7 / w.env.g * U * std::cos(2.0 * pi / 3.0);
   const RadiationMatrices before = planned->radiation(we, U);
   planned->plan_frequencies({3.05, 3.1, 7.65, 7.75}, 0.0);
   const RadiationMatrices after = planned->radiation(we, U);
