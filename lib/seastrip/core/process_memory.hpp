@@ -24,7 +24,12 @@ namespace seastrip {
 // (bench_seakeeping BM_FullRun/lewis) took 351 ms against 165 ms, the S-175
 // Lewis run 1.28 s of wall time against 0.69 s (docs/performance.md). glibc's
 // tunable glibc.malloc.hugetlb=1 gives every arena huge pages but can only be
-// set in the environment before the process starts.
+// set in the environment before the process starts; so the arenas the worker
+// threads will use are made here, one per further hardware thread, each grown
+// by 30 MB of address space and marked for huge pages the same way (glibc
+// passes an exiting thread's arena on to the next thread). On the S-175 at
+// zero speed: 5 600 page faults to 1 600, CPU time 0.314 to 0.279 s on one
+// core (docs/performance.md).
 //
 // A front end calls it once at the start of main (the CLI; the benchmarks, so
 // that they measure what a run pays). The library never calls it: a process
