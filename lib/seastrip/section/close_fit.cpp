@@ -581,8 +581,13 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
     for (int m = 0; m < images; ++m) {
       const Point2 p = m == 0 ? mid_[static_cast<std::size_t>(f)] : mirror(mid_[static_cast<std::size_t>(f)]);
       for (const Point2& q : ends_) {
-        const cd w(p.z() + q.z(), p.y() - q.y() + 0.0);
-        log_minus_w_.push_back(std::log(-w));
+        // ln(-w) as ln|w| + i arg(-w), from |w|^2: -w lies in the right half
+        // plane (z, zeta <= 0), away from the branch cut, and the distances
+        // are the section's, far from overflow, so clog's guards and its extra
+        // precision at |w| ~ 1 buy nothing (its cost was a tenth of the S-175
+        // zero-speed run).
+        const double u = -(p.z() + q.z()), v = q.y() - p.y() + 0.0;  // -w
+        log_minus_w_.emplace_back(0.5 * std::log(u * u + v * v), std::atan2(v, u));
       }
     }
   }
@@ -619,6 +624,15 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
     const Point2& p = mid_[static_cast<std::size_t>(i)];
     const std::array<Point2, 4> x{p, Point2(p.y(), -p.z()), mirror(p), Point2(-p.y(), -p.z())};
     for (std::size_t v = 0; v < views; ++v) {
+      // The surface images' distances (views 1 and 3) are |w| of the wave
+      // term's arguments, whose logarithms log_minus_w_ has: the real part
+      // of ln(-w) for p (m = 0) and its mirror (m = 1), the body nodes first
+      // among the panel ends.
+      if (v % 2 == 1) {
+        const cd* lw = log_minus_w_.data() + (static_cast<std::size_t>(images) * static_cast<std::size_t>(i) + v / 2) * ends_.size();
+        for (std::size_t k = 0; k < nodes_.size(); ++k) node_log[v][k] = std::isfinite(lw[k].real()) ? lw[k].real() : 0.0;
+        continue;
+      }
       for (std::size_t k = 0; k < nodes_.size(); ++k) {
         const double r = (x[v] - nodes_[k]).norm();
         node_log[v][k] = r > 0.0 ? std::log(r) : 0.0;
