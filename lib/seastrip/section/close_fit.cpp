@@ -585,8 +585,10 @@ CloseFitSection::CloseFitSection(const Section& section, const CloseFitOptions& 
         // plane (z, zeta <= 0), away from the branch cut, and the distances
         // are the section's, far from overflow, so clog's guards and its extra
         // precision at |w| ~ 1 buy nothing (its cost was a tenth of the S-175
-        // zero-speed run).
-        const double u = -(p.z() + q.z()), v = q.y() - p.y() + 0.0;  // -w
+        // zero-speed run). The argument is clog's own, atan2 of the same
+        // parts (signed zeros included), bit for bit.
+        const cd w(p.z() + q.z(), p.y() - q.y() + 0.0);
+        const double u = -w.real(), v = -w.imag();  // -w
         log_minus_w_.emplace_back(0.5 * std::log(u * u + v * v), std::atan2(v, u));
       }
     }
