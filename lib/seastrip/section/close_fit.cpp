@@ -1655,9 +1655,9 @@ SectionWaveForce CloseFitSolution::panel_wave_force(double heading_rad, double k
   const bool finite = std::isfinite(depth_);
   const double e2 = finite ? std::exp(-2.0 * k * depth_) : 0.0;
   const double normalise = 1.0 / (1.0 + e2);
-  const double ky = k * std::sin(heading_rad);
-  const double rho_g = rho_ * g_;
   const double sin_beta = std::sin(heading_rad);
+  const double ky = k * sin_beta;
+  const double rho_g = rho_ * g_;
   SectionWaveForce force;
   const Index N = sec.body_panels();
   const int images = sec.mirrored() ? 2 : 1;

@@ -126,8 +126,8 @@ StripIntegrals integrate_strips(const std::vector<Strip>& strips, const Eigen::V
 // again: the node's Lagrange weight times omega / omega_node.
 double scaled_weight(double weight, double node, double omega) { return weight * omega / node; }
 
-// Sum of weighted strip integrals: the added-mass integrals with weight wa,
-// the damping integrals with wb.
+// Sums of weighted strip integrals: one set with weight w; and the added-mass
+// integrals with weight wa, the damping integrals with wb.
 void accumulate(Integrals& sum, const Integrals& t, double w) {
   sum.s22 += w * t.s22;
   sum.s24 += w * t.s24;
@@ -921,8 +921,9 @@ StripTheory::ExcitationSums StripTheory::excitation_solved_at(double wave_freque
     out.diffraction(pitch) += arm * options_.surge_added_mass_fraction * fk1;
   }
   if (speed != 0.0 && transom_ >= 0 && set.solutions[transom_] && transom_decision(speed).applied) {
-    // The transom's wave force at x_A for STF's end terms (excitation).
-    const SectionWaveForce f = wave_force(static_cast<std::size_t>(transom_));
+    // The transom's wave force at x_A for STF's end terms (excitation): its
+    // strip's, which the loop above has.
+    const SectionWaveForce& f = forces[static_cast<std::size_t>(transom_)];
     const cd phase = std::exp(-I * k * x_aft_ * cb);
     sums.with_transom = true;
     sums.transom << f.diffraction[section_mode::sway] * phase, f.diffraction[section_mode::heave] * phase,
