@@ -1,4 +1,4 @@
-seastrip_test(test_motion SOURCES test_motions.cpp test_response.cpp LINK seastrip_motion)
+seastrip_test(test_motion SOURCES test_motions.cpp test_response.cpp test_natural_modes.cpp LINK seastrip_motion)
 seastrip_test(test_roll_damping SOURCES test_roll_damping.cpp LINK seastrip_motion)
 seastrip_test(test_roll_damping_validation SOURCES test_roll_damping_validation.cpp LINK seastrip_motion VALIDATION)
 seastrip_test(test_wigley_validation SOURCES test_wigley_validation.cpp LINK seastrip_presentation VALIDATION)

@@ -70,6 +70,44 @@ TEST(EquationsOfMotion, UncoupledOscillatorAndNaturalMode) {
   EXPECT_NEAR(mode.damping_ratio, 0.6 / (2.0 * std::sqrt(24.0)), 1e-12);
 }
 
+TEST(EquationsOfMotion, NaturalModeFromASlopeTakesANewtonStep) {
+  // A(omega) = 1 + 0.5 / (1 + omega^2), smooth as a ship's near resonance. From
+  // a start 1e-7 off the root with the root's slope (as the iteration on
+  // interpolated coefficients gives them), the first step is Newton's and the
+  // second evaluation meets the 1e-8 test; without the slope the damped step
+  // halves the error only, and a third evaluation is needed.
+  Matrix6d m = Matrix6d::Zero(), c = Matrix6d::Zero();
+  m(2, 2) = 2.0;
+  c(2, 2) = 8.0;
+  int evaluations = 0;
+  auto radiation = [&](double w) {
+    ++evaluations;
+    RadiationMatrices r;
+    r.solved_frequency = w;
+    r.added_mass(2, 2) = 1.0 + 0.5 / (1.0 + w * w);
+    r.damping(2, 2) = 0.1;
+    return r;
+  };
+  const NaturalMode root = natural_mode(2, m, c, radiation);
+  ASSERT_TRUE(root.converged);
+  ASSERT_LT(root.slope, 0.0);  // f = sqrt(C / (M + A)) - omega falls through its root
+  const double start = root.frequency * (1.0 + 1e-7);
+  evaluations = 0;
+  const NaturalMode newton = natural_mode(2, m, c, radiation, 0.0, start, root.slope);
+  EXPECT_TRUE(newton.converged);
+  EXPECT_EQ(evaluations, 2);
+  EXPECT_NEAR(newton.frequency, root.frequency, 2e-8 * root.frequency);
+  evaluations = 0;
+  const NaturalMode damped = natural_mode(2, m, c, radiation, 0.0, start);
+  EXPECT_TRUE(damped.converged);
+  EXPECT_GE(evaluations, 3);
+  // A slope that would step beyond the factor-2 guard is not taken.
+  evaluations = 0;
+  const NaturalMode guarded = natural_mode(2, m, c, radiation, 0.0, start, -1e-12);
+  EXPECT_TRUE(guarded.converged);
+  EXPECT_NEAR(guarded.frequency, root.frequency, 2e-8 * root.frequency);
+}
+
 TEST(EquationsOfMotion, NaturalModeWithoutAPositiveVirtualMassIsFiniteAndNotConverged) {
   // A negative added mass larger than the mass at the frequencies near
   // sqrt(C/M) (as a spiky hull can give): omega^2 (M + A) = C has no root there.

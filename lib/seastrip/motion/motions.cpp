@@ -38,7 +38,7 @@ Vector6cd solve_motions(double encounter_frequency, const Matrix6d& mass, const 
 
 NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffness,
                          const std::function<RadiationMatrices(double)>& radiation_at, double extra_damping,
-                         double initial_frequency) {
+                         double initial_frequency, double initial_slope) {
   NaturalMode mode;
   mode.dof = dof;
   const double c = stiffness(dof, dof), m = mass(dof, dof);
@@ -52,7 +52,8 @@ NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffnes
   // would not stay within a factor 2 of omega (or the last two f equal: A with a
   // jump, a close-fit panel level changing in between) is replaced by the damped
   // one. The answer is the last omega at which A was evaluated, with
-  // |g - omega| <= 1e-8 omega there.
+  // |g - omega| <= 1e-8 omega there. Given a slope of f near the start, the
+  // first step is Newton's with it (guarded alike).
   double w = initial_frequency > 0.0 ? initial_frequency : std::sqrt(c / m);
   double w_before = 0.0, f_before = 0.0;
   RadiationMatrices r;
@@ -67,6 +68,7 @@ NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffnes
     const double virtual_mass = m + r.added_mass(dof, dof);
     if (!(virtual_mass > 0.0) || !std::isfinite(virtual_mass)) break;
     const double f = std::sqrt(c / virtual_mass) - w;
+    if (mode.iterations > 1 && f != f_before) mode.slope = (f - f_before) / (w - w_before);
     if (std::abs(f) <= 1e-8 * w) {
       mode.converged = true;
       break;
@@ -75,6 +77,9 @@ NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffnes
     if (mode.iterations > 1 && f != f_before) {
       const double secant = w - f * (w - w_before) / (f - f_before);
       if (secant >= 0.5 * w && secant <= 2.0 * w) next = secant;
+    } else if (mode.iterations == 1 && initial_slope != 0.0) {
+      const double newton = w - f / initial_slope;
+      if (newton >= 0.5 * w && newton <= 2.0 * w) next = newton;
     }
     w_before = w, f_before = f;
     w = next;

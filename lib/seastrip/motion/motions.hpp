@@ -42,12 +42,19 @@ struct NaturalMode {
   double damping_ratio = 0.0;
   int iterations = 0;
   bool converged = false;
+  // df/domega of f = sqrt(C_jj / (M_jj + A_jj(omega))) - omega from the last
+  // secant step, the root's slope; 0 when the iteration ended without one.
+  double slope = 0.0;
 };
 
 // `initial_frequency` starts the iteration (0: sqrt(C_jj / M_jj), no added mass).
+// `initial_slope`, df/domega near there (NaturalMode::slope of an iteration on
+// interpolated coefficients), makes the first step a Newton step instead of the
+// damped one: from a start within ~1e-7 of the root, one more evaluation then
+// reaches 1e-8 (0: none).
 NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffness,
                          const std::function<RadiationMatrices(double)>& radiation_at, double extra_damping = 0.0,
-                         double initial_frequency = 0.0);
+                         double initial_frequency = 0.0, double initial_slope = 0.0);
 
 // Linear roll damping as a fraction of critical at the roll natural frequency:
 // B44_extra = fraction * 2 sqrt((I44 + A44) C44).

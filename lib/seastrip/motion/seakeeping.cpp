@@ -1,15 +1,18 @@
 #include "seastrip/motion/seakeeping.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <functional>
 #include <map>
 #include <optional>
 
 #include "seastrip/core/dof.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/interpolation.hpp"
 #include "seastrip/core/parallel.hpp"
 #include "seastrip/wave/dispersion.hpp"
 
@@ -134,10 +137,9 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
     out.warnings.push_back("a radius of gyration is missing or zero: that rotation has no inertia of its own");
 
   // Natural modes at zero speed. The fixed-point iteration first runs on the
-  // zero-speed coefficients of the frequency grid, interpolated linearly
-  // (sections already solved, nothing new), then is polished with exact
-  // coefficients from there, which takes two or three new section solves
-  // instead of ten or twenty.
+  // zero-speed coefficients of the wave frequencies, interpolated (sections
+  // already solved, nothing new), then is polished with exact coefficients
+  // from there, which takes two new section solves instead of ten or twenty.
   const std::size_t ns = in.speeds.size(), nb = in.headings.size(), nw = in.omega.size();
   // Units of work: the zero-speed grid, then every (speed, frequency).
   const std::size_t total_work = nw * (ns + 1);
@@ -160,19 +162,47 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
     advance();
   }
   auto exact = [&](double w) { return strips.radiation(w, 0.0); };
+  // Between the wave frequencies: 4-point Lagrange in ln omega (the encounter
+  // grid's interpolation, strip_theory.cpp), the nodes around w, shifted in at
+  // the ends; with fewer than four frequencies, linear. (Frequencies given out
+  // of order, which a case file refuses but the library takes, are not
+  // interpolated between: every evaluation is then exact.)
+  const bool increasing = std::adjacent_find(in.omega.begin(), in.omega.end(), std::greater_equal<>()) == in.omega.end();
   auto interpolated = [&](double w) {
-    if (in.omega.size() < 2 || w <= in.omega.front() || w >= in.omega.back()) return exact(w);
+    const std::size_t n = in.omega.size();
+    if (n < 2 || !increasing || w <= in.omega.front() || w >= in.omega.back()) return exact(w);
     const std::size_t j = static_cast<std::size_t>(std::upper_bound(in.omega.begin(), in.omega.end(), w) - in.omega.begin());
-    const double t = (w - in.omega[j - 1]) / (in.omega[j] - in.omega[j - 1]);
     RadiationMatrices r;
     r.encounter_frequency = r.solved_frequency = w;
-    r.added_mass = (1.0 - t) * grid[j - 1].added_mass + t * grid[j].added_mass;
-    r.damping = (1.0 - t) * grid[j - 1].damping + t * grid[j].damping;
+    if (n < 4) {
+      const double t = (w - in.omega[j - 1]) / (in.omega[j] - in.omega[j - 1]);
+      r.added_mass = (1.0 - t) * grid[j - 1].added_mass + t * grid[j].added_mass;
+      r.damping = (1.0 - t) * grid[j - 1].damping + t * grid[j].damping;
+      return r;
+    }
+    const std::size_t j0 = std::min(std::max<std::size_t>(j, 2) - 2, n - 4);
+    std::array<double, 4> x;
+    for (std::size_t a = 0; a < 4; ++a) x[a] = std::log(in.omega[j0 + a]);
+    const std::array<double, 4> weight = lagrange_weights(x, std::log(w));
+    r.added_mass.setZero();
+    r.damping.setZero();
+    for (std::size_t a = 0; a < 4; ++a) {
+      r.added_mass += weight[a] * grid[j0 + a].added_mass;
+      r.damping += weight[a] * grid[j0 + a].damping;
+    }
     return r;
   };
+  // The iteration on the interpolated coefficients lands within the
+  // interpolation's error of the root (1e-7 to 2e-5 relative on the shipped
+  // hulls: close-fit's panel count, adapted to the frequency, jumps between
+  // wave frequencies), and its last secant step gives the slope there to about
+  // 1e-3, so that the exact iteration mostly needs two new solves of every
+  // section per mode, its start and one Newton step from it, and at most the
+  // three it took from the linear interpolation's start, 1e-4 off
+  // (tests/motion/test_natural_modes.cpp).
   auto mode = [&](int dof) {
     const NaturalMode first = natural_mode(dof, out.mass, out.stiffness, interpolated);
-    return natural_mode(dof, out.mass, out.stiffness, exact, 0.0, first.frequency);
+    return natural_mode(dof, out.mass, out.stiffness, exact, 0.0, first.frequency, first.slope);
   };
   out.heave = mode(dof::heave);
   out.pitch = mode(dof::pitch);

@@ -8,6 +8,7 @@
 
 #include "seastrip/core/dof.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/interpolation.hpp"
 #include "seastrip/core/parallel.hpp"
 #include "seastrip/wave/dispersion.hpp"
 
@@ -689,13 +690,10 @@ StripTheory::Stencil StripTheory::encounter_stencil(double w, std::size_t last) 
   const bool high = grid_[j0] >= grid_high_frequency_;
   std::array<double, 4> v;
   for (std::size_t a = 0; a < 4; ++a) v[a] = high ? 1.0 / (grid_[j0 + a] * grid_[j0 + a]) : grid_log_[j0 + a];
-  const double xv = high ? 1.0 / (w * w) : x;
+  const std::array<double, 4> weight = lagrange_weights(v, high ? 1.0 / (w * w) : x);
   for (std::size_t a = 0; a < 4; ++a) {
     st.node[a] = grid_[j0 + a];
-    double l = 1.0;
-    for (std::size_t b = 0; b < 4; ++b)
-      if (b != a) l *= (xv - v[b]) / (v[a] - v[b]);
-    st.weight[a] = l;
+    st.weight[a] = weight[a];
   }
   return st;
 }
