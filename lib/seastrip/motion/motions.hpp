@@ -50,8 +50,9 @@ struct NaturalMode {
 // `initial_frequency` starts the iteration (0: sqrt(C_jj / M_jj), no added mass).
 // `initial_slope`, df/domega near there (NaturalMode::slope of an iteration on
 // interpolated coefficients), makes the first step a Newton step instead of the
-// damped one: from a start within ~1e-7 of the root, one more evaluation then
-// reaches 1e-8 (0: none).
+// damped one: from a start within the interpolation's error of the root
+// (1e-7 to 2e-5 on the shipped hulls) and a slope good to ~1e-3, one more
+// evaluation then mostly reaches 1e-8 (0: none).
 NaturalMode natural_mode(int dof, const Matrix6d& mass, const Matrix6d& stiffness,
                          const std::function<RadiationMatrices(double)>& radiation_at, double extra_damping = 0.0,
                          double initial_frequency = 0.0, double initial_slope = 0.0);

@@ -139,7 +139,8 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
   // Natural modes at zero speed. The fixed-point iteration first runs on the
   // zero-speed coefficients of the wave frequencies, interpolated (sections
   // already solved, nothing new), then is polished with exact coefficients
-  // from there, which takes two new section solves instead of ten or twenty.
+  // from there, which takes two new section solves (at most three) instead of
+  // ten or twenty.
   const std::size_t ns = in.speeds.size(), nb = in.headings.size(), nw = in.omega.size();
   // Units of work: the zero-speed grid, then every (speed, frequency).
   const std::size_t total_work = nw * (ns + 1);
