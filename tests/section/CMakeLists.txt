@@ -22,12 +22,13 @@ seastrip_test(test_closefit_depth SOURCES test_closefit_depth.cpp LINK seastrip_
 seastrip_test(test_closefit_depth_validation SOURCES test_closefit_depth_validation.cpp LINK seastrip_section VALIDATION)
 seastrip_test(test_section_depth SOURCES test_section_depth.cpp LINK seastrip_section)
 # The vector clones round as the baseline: no fused multiply-add in the library's
-# code (no_fused_multiply_adds.cmake). Only where the clones are built (GCC on
+# code nor in the CLI's (no_fused_multiply_adds.cmake). Only where the clones are built (GCC on
 # x86-64 Linux; vector_clones.hpp) and objdump is there to read them.
 find_program(SEASTRIP_OBJDUMP objdump)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND SEASTRIP_OBJDUMP)
   add_test(NAME section_library_has_no_fused_multiply_adds
-           COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${SEASTRIP_OBJDUMP} -DLIBRARY=$<TARGET_FILE:seastrip_section>
+           COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${SEASTRIP_OBJDUMP}
+                   "-DFILES=$<TARGET_FILE:seastrip_section>;$<TARGET_FILE:seastrip_cli>"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/no_fused_multiply_adds.cmake)
   set_tests_properties(section_library_has_no_fused_multiply_adds PROPERTIES LABELS unit)
 endif()
