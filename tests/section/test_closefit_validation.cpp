@@ -64,6 +64,40 @@ TEST(CloseFitValidation, SemicircleHeaveAgainstUrsellMultipolesAtTheDefaults) {
   RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
+TEST(CloseFitValidation, LidKeepsHeaveAccurateEitherSideOfTheIrregularFrequency) {
+  // Why the lid is on at every frequency, not only near the interior problem's
+  // eigenvalues (docs/performance.md, "The lid below the first irregular
+  // frequency"): the semicircle's first symmetric irregular frequency is at
+  // KR = 1.819 (where the lid-free a33 jumps, at 32, 64 and 128 panels alike;
+  // above the bound 1.713 of the 2R x R rectangle around it), and the lid-free
+  // solve is already off 10% either side of it, at the reference's KR = 1.6
+  // and 2.0 (b33 0.76% and 1.3% at the defaults), where the lid's stays within
+  // the 0.5% of the test above (0.30%, 0.28%). Further down the two differ by
+  // up to 3e-3 (a22 at KR 1), both ~2e-3 from Ursell: a lid switched off below
+  // some bound would buy 10-17% of a solve with a jump of that size in every
+  // coefficient curve, which the encounter grid interpolates across.
+  const double R = 1.0, A = 0.5 * pi * R * R;
+  const Section s = semicircle(R, 64);
+  CloseFitOptions lid_free_options;
+  lid_free_options.suppress_irregular_frequencies = false;
+  const CloseFit with_lid{}, lid_free(lid_free_options);
+  const auto with_lid_panels = with_lid.prepare(s), lid_free_panels = lid_free.prepare(s);
+  int rows = 0;
+  for (const auto& row : read_csv("semicircle_heave_ursell_multipole_computed.csv")) {
+    const double KR = std::stod(row[0]);
+    if (!(std::abs(KR - 1.6) < 1e-9 || std::abs(KR - 2.0) < 1e-9)) continue;
+    ++rows;
+    const double omega = std::sqrt(KR * env.g / R);
+    auto b33_error = [&](const CloseFit& cf, const auto& panels) {
+      const double b33 = cf.solve(panels, omega, env)->coefficients().b33 / (env.rho * A) * std::sqrt(R / env.g);
+      return std::abs(b33 / std::stod(row[3]) - 1.0);
+    };
+    EXPECT_LT(b33_error(with_lid, with_lid_panels), 0.005) << "KR " << KR;
+    EXPECT_GT(b33_error(lid_free, lid_free_panels), 0.007) << "KR " << KR;
+  }
+  EXPECT_EQ(rows, 2);
+}
+
 TEST(CloseFitValidation, SemicircleSwayAgainstVugts) {
   // Vugts' theory curve, digitized: 1-3% reading error. A reading error is a
   // distance on the plot, so the tolerance is 3% of the value with a floor of
