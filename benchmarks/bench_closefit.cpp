@@ -50,6 +50,21 @@ void BM_CloseFitSection100Frequencies(benchmark::State& state) {
 }
 BENCHMARK(BM_CloseFitSection100Frequencies)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
+// The same without the irregular-frequency lid (CloseFitOptions::
+// suppress_irregular_frequencies = false): the lid's share of a solve, its
+// max(3, N/8) panels on the half waterplane adding about a fifth to the E1
+// arguments and to the unknowns. Not an option a run should take (the lid-free
+// solve is off near and well below the first irregular frequency,
+// docs/performance.md "The lid below the first irregular frequency").
+void BM_CloseFitSection100FrequenciesWithoutLid(benchmark::State& state) {
+  CloseFitOptions options;
+  options.panels = static_cast<int>(state.range(0));
+  options.panels_per_wavelength = 0.0;
+  options.suppress_irregular_frequencies = false;
+  semicircle_at_100_frequencies(state, CloseFit(options));
+}
+BENCHMARK(BM_CloseFitSection100FrequenciesWithoutLid)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+
 // The defaults (CloseFitOptions{}: 32 panels raised with the frequency to 120
 // per wavelength, capped at 64): what a run pays for the accuracy over KR 0.05-3
 // (the levels are panelled at the first frequency that needs them, in the loop).

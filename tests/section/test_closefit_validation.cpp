@@ -72,9 +72,10 @@ TEST(CloseFitValidation, LidKeepsHeaveAccurateEitherSideOfTheIrregularFrequency)
   // above the bound 1.713 of the 2R x R rectangle around it), and the lid-free
   // solve is already off 10% either side of it, at the reference's KR = 1.6
   // and 2.0 (b33 0.76% and 1.3% at the defaults), where the lid's stays within
-  // the 0.5% of the test above (0.30%, 0.28%). Further down the two differ by
-  // up to 3e-3 (a22 at KR 1), both ~2e-3 from Ursell: a lid switched off below
-  // some bound would buy 10-17% of a solve with a jump of that size in every
+  // the 0.5% of the test above (0.30%, 0.28%). Further down the lid-free a33
+  // is the further from Ursell from KR 0.3 to 1.4, and the two differ by up to
+  // 3e-3 (a22 at KR 1): a lid switched off below some bound would buy 22% of a
+  // solve (bench_closefit, WithoutLid) with a jump of that size in every
   // coefficient curve, which the encounter grid interpolates across.
   const double R = 1.0, A = 0.5 * pi * R * R;
   const Section s = semicircle(R, 64);
