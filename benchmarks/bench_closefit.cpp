@@ -54,7 +54,7 @@ BENCHMARK(BM_CloseFitSection100Frequencies)->Arg(16)->Arg(32)->Arg(64)->Unit(ben
 // suppress_irregular_frequencies = false): the lid's share of a solve, its
 // max(3, N/8) panels on the half waterplane adding about a fifth to the E1
 // arguments and to the unknowns. Not an option a run should take (the lid-free
-// solve is off near and well below the first irregular frequency,
+// solve is off near the first irregular frequency, and its a33 below it,
 // docs/performance.md "The lid below the first irregular frequency").
 void BM_CloseFitSection100FrequenciesWithoutLid(benchmark::State& state) {
   CloseFitOptions options;
