@@ -2,6 +2,7 @@
 // coefficients, then polished with exact section solves (motion/seakeeping.cpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -24,7 +25,9 @@ struct BoxModes {
   SeakeepingResult result;
   std::size_t wave_frequencies = 0, solved = 0;
   std::array<NaturalMode, 3> plain;  // heave, roll, pitch
-  explicit BoxModes(const char* method) {
+  // `crowded`: wave frequencies added each just above one of the 37, so that
+  // two nodes crowd (a case file may list any increasing frequencies).
+  explicit BoxModes(const char* method, const std::vector<double>& crowded = {}) {
     LoadingCondition lc;
     lc.draft = 5.0;
     lc.kg = 6.0;
@@ -35,6 +38,8 @@ struct BoxModes {
     in.hydrostatics = evaluate_hydrostatics(integrate_wetted_mesh(hull.mesh), lc, hull.z_keel, in.environment);
     in.gyration = lc.gyration;
     for (int i = 0; i <= 36; ++i) in.omega.push_back(0.2 + 0.05 * i);
+    in.omega.insert(in.omega.end(), crowded.begin(), crowded.end());
+    std::sort(in.omega.begin(), in.omega.end());
     in.headings = {0.5 * std::numbers::pi};
     in.speeds = {0.0};
     const auto model = make_section_model(method);
@@ -90,6 +95,33 @@ TEST(NaturalModes, CloseFitPanelJumpsCostAtMostAThirdSolve) {
     EXPECT_NEAR(mode.frequency, box.plain[k].frequency, 2e-8 * box.plain[k].frequency);
   }
   EXPECT_LT(evaluations, 9);
+}
+
+TEST(NaturalModes, CrowdedWaveFrequenciesFallBackToLinear) {
+  // Two wave frequencies 1e-6 apart beside steps of 0.05: the 4-point weights
+  // around them are ~1e4 and of both signs, and would multiply any step in the
+  // coefficients between the crowded pair (here Lewis's truncation, or
+  // rounding) by as much, which puts the first iteration's root and slope off
+  // by far more than the interpolation's error. The run then interpolates
+  // linearly there (the weights' magnitudes sum above 3), which starts the
+  // exact iteration ~1e-4 off, as before the 4-point start: at most three
+  // exact evaluations per mode, the same roots.
+  const BoxModes reference("lewis");
+  std::vector<double> crowded;
+  for (const NaturalMode* mode : reference.modes()) {
+    // Beside the wave frequencies on both sides of the root.
+    const double below = 0.2 + 0.05 * std::floor((mode->frequency - 0.2) / 0.05);
+    crowded.push_back(below * (1.0 + 1e-6));
+    crowded.push_back((below + 0.05) * (1.0 + 1e-6));
+  }
+  const BoxModes box("lewis", crowded);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const NaturalMode& mode = *box.modes()[k];
+    SCOPED_TRACE(mode.dof);
+    EXPECT_TRUE(mode.converged);
+    EXPECT_LE(mode.iterations, 3);
+    EXPECT_NEAR(mode.frequency, reference.plain[k].frequency, 2e-8 * reference.plain[k].frequency);
+  }
 }
 
 }  // namespace

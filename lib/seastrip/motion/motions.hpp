@@ -42,8 +42,9 @@ struct NaturalMode {
   double damping_ratio = 0.0;
   int iterations = 0;
   bool converged = false;
-  // df/domega of f = sqrt(C_jj / (M_jj + A_jj(omega))) - omega from the last
-  // secant step, the root's slope; 0 when the iteration ended without one.
+  // df/domega of f = sqrt(C_jj / (M_jj + A_jj(omega))) - omega, the root's
+  // slope: the difference quotient of the last two evaluations with different
+  // f (whatever step joined them); 0 when there were none.
   double slope = 0.0;
 };
 

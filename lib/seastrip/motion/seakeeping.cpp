@@ -138,9 +138,11 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
 
   // Natural modes at zero speed. The fixed-point iteration first runs on the
   // zero-speed coefficients of the wave frequencies, interpolated (sections
-  // already solved, nothing new), then is polished with exact coefficients
-  // from there, which takes two new section solves (at most three) instead of
-  // ten or twenty.
+  // already solved, nothing new, while it stays between the lowest and the
+  // highest wave frequency; outside them each evaluation is exact), then is
+  // polished with exact coefficients from there, which takes two new section
+  // solves per mode on the shipped hulls (three at most there) instead of ten
+  // or twenty.
   const std::size_t ns = in.speeds.size(), nb = in.headings.size(), nw = in.omega.size();
   // Units of work: the zero-speed grid, then every (speed, frequency).
   const std::size_t total_work = nw * (ns + 1);
@@ -175,16 +177,27 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
     const std::size_t j = static_cast<std::size_t>(std::upper_bound(in.omega.begin(), in.omega.end(), w) - in.omega.begin());
     RadiationMatrices r;
     r.encounter_frequency = r.solved_frequency = w;
-    if (n < 4) {
+    auto linear = [&] {
       const double t = (w - in.omega[j - 1]) / (in.omega[j] - in.omega[j - 1]);
       r.added_mass = (1.0 - t) * grid[j - 1].added_mass + t * grid[j].added_mass;
       r.damping = (1.0 - t) * grid[j - 1].damping + t * grid[j].damping;
       return r;
-    }
+    };
+    if (n < 4) return linear();
     const std::size_t j0 = std::min(std::max<std::size_t>(j, 2) - 2, n - 4);
     std::array<double, 4> x;
     for (std::size_t a = 0; a < 4; ++a) x[a] = std::log(in.omega[j0 + a]);
     const std::array<double, 4> weight = lagrange_weights(x, std::log(w));
+    // A step in the coefficients between two nodes (close-fit's panel count,
+    // Lewis's truncation) reaches the interpolant multiplied by up to the sum
+    // of the weights' magnitudes, the Lebesgue function at w: 1 to 1.25 on the
+    // middle interval of four uniform nodes, at most 1.63 on an end one. Two
+    // wave frequencies close together beside wider gaps (0.6 and 0.6001
+    // between 0.4 and 0.8) make it ~2000; above 3, linear between the two
+    // frequencies around w instead, whose weights lie in [0, 1]. (The encounter
+    // grid keeps its stencils near-uniform by passing over crowded nodes,
+    // strip_theory.cpp; here the nodes are the case's.)
+    if (std::abs(weight[0]) + std::abs(weight[1]) + std::abs(weight[2]) + std::abs(weight[3]) > 3.0) return linear();
     r.added_mass.setZero();
     r.damping.setZero();
     for (std::size_t a = 0; a < 4; ++a) {
@@ -196,11 +209,14 @@ SeakeepingResult run_seakeeping(const SeakeepingInput& in, const StripTheory& st
   // The iteration on the interpolated coefficients lands within the
   // interpolation's error of the root (1e-7 to 2e-5 relative on the shipped
   // hulls: close-fit's panel count, adapted to the frequency, jumps between
-  // wave frequencies), and its last secant step gives the slope there to about
-  // 1e-3, so that the exact iteration mostly needs two new solves of every
-  // section per mode, its start and one Newton step from it, and at most the
-  // three it took from the linear interpolation's start, 1e-4 off
-  // (tests/motion/test_natural_modes.cpp).
+  // wave frequencies), and the difference quotient of its last two
+  // evaluations gives the slope there to about 1e-3, so that the exact
+  // iteration mostly needs two new solves of every section per mode, its start
+  // and one Newton step from it; on the shipped hulls at most the three it took
+  // from the linear interpolation's start, 1e-4 off
+  // (tests/motion/test_natural_modes.cpp). A start further off (a root outside
+  // the wave frequencies, or where the interpolation fell back to linear)
+  // costs more exact steps.
   auto mode = [&](int dof) {
     const NaturalMode first = natural_mode(dof, out.mass, out.stiffness, interpolated);
     return natural_mode(dof, out.mass, out.stiffness, exact, 0.0, first.frequency, first.slope);
