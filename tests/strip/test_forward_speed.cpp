@@ -181,6 +181,45 @@ TEST_P(ForwardSpeed, EncounterGridInterpolation) {
   EXPECT_LT(worst_radiation, 2e-4);
 }
 
+TEST_P(ForwardSpeed, EncounterGridInterpolationInShortWaves) {
+  // The same comparison where the waves are short: Fn = 0.3, headings
+  // 120-180 deg, omega 10-14 rad/s, so omega_e 18-46 rad/s (K d 5 to 33 with
+  // d = 0.15 m, the half-breadth; the test above reaches K d = 11). Measured on
+  // today's grid: half-circle A and B 6.5e-5, forces 2.6e-14 (as above, taken
+  // exactly); Lewis 1.0e-4 and 8.5e-4; close-fit 3.5e-3 and 9.1e-4. Lewis's
+  // multipole truncation and close-fit's panels, at their 64-panel cap from
+  // omega = 8.6 rad/s on (under-resolved, a warning says so), make their
+  // coefficients rough there, and the 4-point stencils do not follow the
+  // roughness: the 2e-4 of the test above holds only where a method resolves
+  // the waves. Bounds: about 3 times the measured, so that a coarser grid in
+  // short waves shows (steps uniform in 1/omega^2 above K d = 10, 65% apart at
+  // most, took the half-circle's 6.5e-5 to 2.25e-4; docs/performance.md).
+  const Wigley w;
+  const std::string method = GetParam();
+  const auto model = make_section_model(method.c_str());
+  const StripTheory exact(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass,
+                          exact_encounter());
+  const StripTheory grid(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass);
+  const double U = 1.628;
+  double worst_force = 0.0, worst_radiation = 0.0;
+  for (double deg : {180.0, 150.0, 120.0})
+    for (double omega : {10.0, 11.0, 12.1, 13.3, 14.0}) {
+      const double beta = deg * pi / 180.0;
+      const Vector6cd fe = exact.excitation(omega, beta, U).total(), fg = grid.excitation(omega, beta, U).total();
+      worst_force = std::max(worst_force, (fe - fg).cwiseAbs().maxCoeff() / fe.cwiseAbs().maxCoeff());
+      const double we = omega - omega * omega / w.env.g * U * std::cos(beta);
+      const RadiationMatrices re = exact.radiation(we, U), rg = grid.radiation(we, U);
+      worst_radiation = std::max(worst_radiation, (re.added_mass - rg.added_mass).cwiseAbs().maxCoeff() /
+                                                      re.added_mass.cwiseAbs().maxCoeff());
+      worst_radiation = std::max(worst_radiation,
+                                 (re.damping - rg.damping).cwiseAbs().maxCoeff() / re.damping.cwiseAbs().maxCoeff());
+    }
+  const double force_bound = method == "halfcircle" ? 1e-12 : 2.5e-3;
+  const double radiation_bound = method == "halfcircle" ? 2e-4 : method == "lewis" ? 3e-4 : 1e-2;
+  EXPECT_LT(worst_force, force_bound);
+  EXPECT_LT(worst_radiation, radiation_bound);
+}
+
 TEST_P(ForwardSpeed, GridRaosAgainstExactSolves) {
   // What the grid's interpolation adds to a run's answer: RAOs of a planned
   // run (SevenHeadings) against a run with every omega_e solved exactly.
