@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <initializer_list>
 #include <string>
 #include <memory>
 #include <utility>
@@ -92,6 +93,36 @@ double worst_relative_difference(const std::vector<Vector6cd>& x, const std::vec
   return worst;
 }
 
+// The grid's interpolation against exact solves at Fn = 0.3 for waves of the
+// given headings [deg] and frequencies: the largest error of the wave force and
+// of A and B, each relative to the largest term of its quantity.
+struct GridErrors {
+  double force = 0.0, radiation = 0.0;
+};
+GridErrors grid_errors(const char* method, std::initializer_list<double> headings_deg,
+                       std::initializer_list<double> omegas) {
+  const Wigley w;
+  const auto model = make_section_model(method);
+  const StripTheory exact(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass,
+                          exact_encounter());
+  const StripTheory grid(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass);
+  const double U = 1.628;
+  GridErrors worst;
+  for (double deg : headings_deg)
+    for (double omega : omegas) {
+      const double beta = deg * pi / 180.0;
+      const Vector6cd fe = exact.excitation(omega, beta, U).total(), fg = grid.excitation(omega, beta, U).total();
+      worst.force = std::max(worst.force, (fe - fg).cwiseAbs().maxCoeff() / fe.cwiseAbs().maxCoeff());
+      const double we = omega - omega * omega / w.env.g * U * std::cos(beta);
+      const RadiationMatrices re = exact.radiation(we, U), rg = grid.radiation(we, U);
+      worst.radiation = std::max(worst.radiation, (re.added_mass - rg.added_mass).cwiseAbs().maxCoeff() /
+                                                      re.added_mass.cwiseAbs().maxCoeff());
+      worst.radiation = std::max(worst.radiation,
+                                 (re.damping - rg.damping).cwiseAbs().maxCoeff() / re.damping.cwiseAbs().maxCoeff());
+    }
+  return worst;
+}
+
 class ForwardSpeed : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ForwardSpeed, BeamSeasSeeNoEncounterShift) {
@@ -158,27 +189,9 @@ TEST_P(ForwardSpeed, EncounterGridInterpolation) {
   // error depends on where the nodes fall (1.6e-5 to 1.9e-4 at 26.7 rad/s
   // for laws that move the nodes by a fraction of a step). 2e-4 is still far
   // below strip theory's own error.
-  const Wigley w;
-  const auto model = make_section_model(GetParam());
-  const StripTheory exact(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass,
-                          exact_encounter());
-  const StripTheory grid(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass);
-  const double U = 1.628;
-  double worst_force = 0.0, worst_radiation = 0.0;
-  for (double deg : {150.0, 120.0, 30.0})
-    for (double omega : {3.3, 5.15, 7.7, 10.6}) {
-      const double beta = deg * pi / 180.0;
-      const Vector6cd fe = exact.excitation(omega, beta, U).total(), fg = grid.excitation(omega, beta, U).total();
-      worst_force = std::max(worst_force, (fe - fg).cwiseAbs().maxCoeff() / fe.cwiseAbs().maxCoeff());
-      const double we = omega - omega * omega / w.env.g * U * std::cos(beta);
-      const RadiationMatrices re = exact.radiation(we, U), rg = grid.radiation(we, U);
-      worst_radiation = std::max(worst_radiation, (re.added_mass - rg.added_mass).cwiseAbs().maxCoeff() /
-                                                      re.added_mass.cwiseAbs().maxCoeff());
-      worst_radiation = std::max(worst_radiation,
-                                 (re.damping - rg.damping).cwiseAbs().maxCoeff() / re.damping.cwiseAbs().maxCoeff());
-    }
-  EXPECT_LT(worst_force, 2e-4);
-  EXPECT_LT(worst_radiation, 2e-4);
+  const GridErrors e = grid_errors(GetParam(), {150.0, 120.0, 30.0}, {3.3, 5.15, 7.7, 10.6});
+  EXPECT_LT(e.force, 2e-4);
+  EXPECT_LT(e.radiation, 2e-4);
 }
 
 TEST_P(ForwardSpeed, EncounterGridInterpolationInShortWaves) {
@@ -194,30 +207,10 @@ TEST_P(ForwardSpeed, EncounterGridInterpolationInShortWaves) {
   // the waves. Bounds: about 3 times the measured, so that a coarser grid in
   // short waves shows (steps uniform in 1/omega^2 above K d = 10, 65% apart at
   // most, took the half-circle's 6.5e-5 to 2.25e-4; docs/performance.md).
-  const Wigley w;
   const std::string method = GetParam();
-  const auto model = make_section_model(method.c_str());
-  const StripTheory exact(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass,
-                          exact_encounter());
-  const StripTheory grid(w.strips, *model, w.env, w.hydro.centre_of_gravity, w.hydro.displacement_mass);
-  const double U = 1.628;
-  double worst_force = 0.0, worst_radiation = 0.0;
-  for (double deg : {180.0, 150.0, 120.0})
-    for (double omega : {10.0, 11.0, 12.1, 13.3, 14.0}) {
-      const double beta = deg * pi / 180.0;
-      const Vector6cd fe = exact.excitation(omega, beta, U).total(), fg = grid.excitation(omega, beta, U).total();
-      worst_force = std::max(worst_force, (fe - fg).cwiseAbs().maxCoeff() / fe.cwiseAbs().maxCoeff());
-      const double we = omega - omega * omega / w.env.g * U * std::cos(beta);
-      const RadiationMatrices re = exact.radiation(we, U), rg = grid.radiation(we, U);
-      worst_radiation = std::max(worst_radiation, (re.added_mass - rg.added_mass).cwiseAbs().maxCoeff() /
-                                                      re.added_mass.cwiseAbs().maxCoeff());
-      worst_radiation = std::max(worst_radiation,
-                                 (re.damping - rg.damping).cwiseAbs().maxCoeff() / re.damping.cwiseAbs().maxCoeff());
-    }
-  const double force_bound = method == "halfcircle" ? 1e-12 : 2.5e-3;
-  const double radiation_bound = method == "halfcircle" ? 2e-4 : method == "lewis" ? 3e-4 : 1e-2;
-  EXPECT_LT(worst_force, force_bound);
-  EXPECT_LT(worst_radiation, radiation_bound);
+  const GridErrors e = grid_errors(method.c_str(), {180.0, 150.0, 120.0}, {10.0, 11.0, 12.1, 13.3, 14.0});
+  EXPECT_LT(e.force, method == "halfcircle" ? 1e-12 : 2.5e-3);
+  EXPECT_LT(e.radiation, method == "halfcircle" ? 2e-4 : method == "lewis" ? 3e-4 : 1e-2);
 }
 
 TEST_P(ForwardSpeed, GridRaosAgainstExactSolves) {
